@@ -9,7 +9,11 @@ Writes the same N episodes (S steps each, PNG screenshots) twice:
 
 Then reads every episode's summary (ids, outcome, ground truth, verdict, label and the
 final screenshot's bytes) from each, in one run, and prints time and disk side by side.
-Targets: at least 20x faster, no more disk.
+Targets: at least 20x faster, no more disk. It also times ``summaries(with_screenshot=
+False)``, the path calibration takes: every column it reads is verified against its
+checksum (log format 2), and it must stay within 10% of the unverified reader's speed
+(34.3 ms for 10,000 episodes on the 2-core development VM before checksums; the
+closing note of the reliability issue has the side-by-side figures).
 
     python benchmarks/bench_log_summaries.py [--episodes 10000] [--steps 5] [--size 160x100]
 """
@@ -228,6 +232,12 @@ def main() -> None:
             "both layouts must read the same bytes"
         )
 
+        best_lean = float("inf")
+        for _ in range(5):
+            t = time.perf_counter()
+            LogReader(ours).summaries(with_screenshot=False)
+            best_lean = min(best_lean, time.perf_counter() - t)
+
         du_ours, du_theirs = disk_usage(ours), disk_usage(theirs)
         table = Table(
             title=f"{args.episodes:,} episodes x {args.steps} steps, {args.size} PNG screenshots"
@@ -241,6 +251,7 @@ def main() -> None:
             table.add_row(
                 f"read summaries, {label}", f"{a:.3f} s", f"{b:.3f} s", f"{b / a:.1f}x faster"
             )
+        table.add_row("summaries without screenshots (verified)", f"{best_lean:.3f} s", "", "")
         table.add_row("write", f"{w_ours:.2f} s", f"{w_theirs:.2f} s", f"{w_theirs / w_ours:.1f}x")
         table.add_row(
             "disk used",

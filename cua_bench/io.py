@@ -5,6 +5,9 @@ A failed or interrupted command leaves either the old output or none, never half
 
 from __future__ import annotations
 
+import ctypes
+import ctypes.util
+import errno
 import os
 import shutil
 import tempfile
@@ -35,16 +38,60 @@ def atomic_directory(out: str | Path, *, overwrite: bool = False) -> Iterator[Pa
     try:
         yield tmp
         os.chmod(tmp, _umask_mode(0o777))
-        if out.exists():
+        if overwrite and out.exists():
             old = out.parent / f".{out.name}.{uuid.uuid4().hex[:8]}.old"
             out.rename(old)
             tmp.rename(out)
             shutil.rmtree(old, ignore_errors=True)
-        else:
-            tmp.rename(out)
+        elif not rename_noreplace(tmp, out):
+            raise CuaBenchError(
+                f"{out} appeared while this command ran (another run writing it?); "
+                "left it as it is; pass --overwrite to replace it"
+            )
     except BaseException:
         shutil.rmtree(tmp, ignore_errors=True)
         raise
+
+
+_RENAME_NOREPLACE = 1  # linux/fs.h
+_AT_FDCWD = -100
+
+
+def rename_noreplace(src: Path, dst: Path) -> bool:
+    """Rename ``src`` to ``dst`` unless ``dst`` exists, atomically; False if it exists.
+
+    Uses Linux's renameat2(RENAME_NOREPLACE). Where that is missing, a plain rename is
+    used after a check, which still never replaces a non-empty directory (rename(2)
+    refuses that) but could replace an empty one created in between.
+    """
+    libc = _libc()
+    if libc is not None and hasattr(libc, "renameat2"):
+        res = libc.renameat2(
+            _AT_FDCWD, os.fsencode(src), _AT_FDCWD, os.fsencode(dst), _RENAME_NOREPLACE
+        )
+        if res == 0:
+            return True
+        err = ctypes.get_errno()
+        if err == errno.EEXIST:
+            return False
+        if err not in (errno.ENOSYS, errno.EINVAL):  # EINVAL: the filesystem lacks the flag
+            raise OSError(err, os.strerror(err), str(dst))
+    if dst.exists() or dst.is_symlink():
+        return False
+    try:
+        os.rename(src, dst)
+    except OSError as err:
+        if err.errno in (errno.ENOTEMPTY, errno.EEXIST):
+            return False
+        raise
+    return True
+
+
+def _libc() -> ctypes.CDLL | None:
+    try:
+        return ctypes.CDLL(ctypes.util.find_library("c") or "libc.so.6", use_errno=True)
+    except OSError:
+        return None
 
 
 def atomic_write_bytes(path: str | Path, data: bytes) -> None:

@@ -615,12 +615,12 @@ def file_version(schema: pa.Schema, *, file: str | Path | None = None) -> tuple[
         raise SchemaError(
             "not a cua-bench file: its Arrow metadata has no cua_bench.schema_version", file=file
         )
-    raw = meta[VERSION_KEY].decode()
+    raw = meta[VERSION_KEY].decode(errors="replace")
     try:
         version = int(raw)
     except ValueError:
         raise SchemaError(f"schema_version {raw!r} is not an integer", file=file) from None
-    record = meta.get(RECORD_KEY, b"").decode() or None
+    record = meta.get(RECORD_KEY, b"").decode(errors="replace") or None
     return record, version
 
 

@@ -169,7 +169,9 @@ def test_truncated_finished_shard_is_an_error_that_names_the_file(tmp_path):
     write(tmp_path, 3)
     shard = shard_paths(tmp_path / "episodes")[0]
     shard.write_bytes(shard.read_bytes()[:-100])
-    with pytest.raises(SchemaError, match=rf"{shard.name}: truncated or corrupt shard"):
+    with pytest.raises(
+        SchemaError, match=rf"{shard.name}: batch 0 at byte offset \d+: truncated or corrupt shard"
+    ):
         LogReader(tmp_path).episode_ids()
 
 

@@ -80,7 +80,11 @@ def test_environment_errors_become_error_episodes_and_the_run_goes_on(tmp_path, 
     )
     assert [e.outcome for e in summary.episodes] == ["error", "finished"]
     rows = {e.episode_id: e for e in LogReader(tmp_path / "logs").episodes()}
-    assert rows[f"{broken.task_id}#0"].error and rows[f"{broken.task_id}#0"].success is None
+    bad = rows[f"{summary.run_id}/{broken.task_id}#0"]
+    assert bad.error and bad.success is None and bad.run_id == summary.run_id
+    assert summary.totals.errors == 1 and summary.totals.error_examples[0][1].startswith(
+        summary.episodes[0].error
+    )
 
 
 @pytest.fixture(scope="module")
@@ -121,16 +125,14 @@ def test_rollout_cli_end_to_end_with_resume(tmp_path, task_dir):
     ]
     first = run_cli(*args)
     assert first.returncode == 0, first.stderr
-    assert "6 episode(s)" in first.stdout
+    assert "6 episode(s) run" in first.stdout and "6 episode(s) logged" in first.stdout
     assert len(LogReader(out).episode_ids()) == 6
     again = run_cli(*args)
     assert again.returncode == 2 and "--resume" in again.stderr
     resumed = run_cli(*args, "--resume", "--episodes-per-task", "2")
-    assert (
-        resumed.returncode == 0
-        and "6 episode(s)" in resumed.stdout
-        and "resumed past 6" in resumed.stdout
-    )
+    assert resumed.returncode == 0, resumed.stderr
+    assert "6 episode(s) run" in resumed.stdout and "6 already done" in resumed.stdout
+    assert "12 episode(s) logged" in resumed.stdout  # the summary counts the whole run
     assert len(LogReader(out).episode_ids()) == 12
 
 

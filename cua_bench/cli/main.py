@@ -9,7 +9,9 @@ from cua_bench.errors import CuaBenchError
 
 
 class CuaBenchGroup(click.Group):
-    """A group that reports :class:`CuaBenchError` as one line on stderr and exit 2."""
+    """A group that reports :class:`CuaBenchError` as one line on stderr and its exit
+    code (2; 130 for an interrupted run), an OS error (a full or read-only disk, a
+    missing permission) as one line and exit 2, and Ctrl-C as one line and exit 130."""
 
     def invoke(self, ctx: click.Context) -> object:
         try:
@@ -17,6 +19,15 @@ class CuaBenchGroup(click.Group):
         except CuaBenchError as err:
             click.echo(f"error: {err}", err=True)
             ctx.exit(err.exit_code)
+        except OSError as err:
+            if not err.strerror:
+                raise
+            where = f"{err.filename}: " if err.filename else ""
+            click.echo(f"error: {where}{err.strerror}", err=True)
+            ctx.exit(2)
+        except KeyboardInterrupt:
+            click.echo("error: interrupted", err=True)
+            ctx.exit(130)
 
 
 @click.group(cls=CuaBenchGroup, context_settings={"help_option_names": ["-h", "--help"]})

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import time
+import warnings
 from pathlib import Path
 
 import click
@@ -31,7 +32,7 @@ from cua_bench.errors import CuaBenchError
     "env_name",
     default="sim",
     show_default=True,
-    help="Environment: sim (the embedded simulated desktop).",
+    help="Environment: sim (the embedded simulated desktop, also cua-bench/sim-v0).",
 )
 @click.option(
     "--policy",
@@ -61,15 +62,29 @@ from cua_bench.errors import CuaBenchError
     default=None,
     help="Run workers as Ray actors: a cluster address, 'auto', or 'local' to start one here.",
 )
-@click.option("--resume", is_flag=True, help="Skip episodes already complete in OUT.")
+@click.option(
+    "--resume",
+    is_flag=True,
+    help="Continue the run in OUT: skip its complete episodes (same options required).",
+)
+@click.option(
+    "--retry-errors", is_flag=True, help="With --resume: run episodes that ended in an error again."
+)
+@click.option(
+    "--worker-timeout",
+    type=click.FloatRange(min=1),
+    default=600,
+    show_default=True,
+    help="Seconds a worker may go without starting a step before the run stops as hung.",
+)
 @click.option(
     "--limit",
     type=click.IntRange(1),
     default=None,
     help="Use only the first N tasks (after filters).",
 )
-@click.option("--width", type=int, default=1280, show_default=True)
-@click.option("--height", type=int, default=800, show_default=True)
+@click.option("--width", type=click.IntRange(640, 7680), default=1280, show_default=True)
+@click.option("--height", type=click.IntRange(400, 4320), default=800, show_default=True)
 @os_option
 @apps_option
 @seed_option("Run seed: episode seeds derive from it, the task and the episode index.")
@@ -85,6 +100,8 @@ def rollout(
     workers: int,
     ray_address: str | None,
     resume: bool,
+    retry_errors: bool,
+    worker_timeout: float,
     limit: int | None,
     width: int,
     height: int,
@@ -104,20 +121,27 @@ def rollout(
         --epsilon 0.3 --episodes-per-task 1 --max-steps 15 --workers 2 --out logs/calib
       cua-bench rollout --tasks out/tasks --policy near-miss --apps text_editor --out logs/nm
     """
-    from cua_bench.envs.registry import supports
+    from cua_bench.envs.registry import resolve_env, supported_apps
+    from cua_bench.logs import UnverifiedLogWarning
     from cua_bench.rollout import EpisodeSummary, RolloutConfig, run_rollout
     from cua_bench.splits import read_tasks
 
-    tasks = [
-        t for t in read_tasks(tasks_dir, split) if t.os in oses and (apps is None or t.app in apps)
-    ]
-    runnable = [t for t in tasks if supports(env_name, t.app)]
+    # the run's notices report an unverified (pre-checksum) log once, as a warning line
+    warnings.simplefilter("ignore", UnverifiedLogWarning)
+    env_name = resolve_env(env_name)
+    in_split = [t for t in read_tasks(tasks_dir, split) if t.os in oses]
+    _check_apps(apps, {t.app for t in in_split}, split, tasks_dir)
+    tasks = [t for t in in_split if apps is None or t.app in apps]
+    can_run = set(supported_apps(env_name))
+    runnable = [t for t in tasks if t.app in can_run]
     skipped = len(tasks) - len(runnable)
     if limit is not None:
         runnable = runnable[:limit]
     if not runnable:
+        wanted = sorted({t.app for t in tasks})
         raise CuaBenchError(
-            f"no task of split {split} in {tasks_dir} can run on {env_name} ({skipped} skipped as unsupported)"
+            f"{env_name} supports none of the apps asked for ({', '.join(wanted) or 'none'}); "
+            f"it supports: {', '.join(sorted(can_run))}"
         )
     if skipped:
         click.echo(f"skipping {skipped} task(s) of apps {env_name} does not support", err=True)
@@ -128,9 +152,7 @@ def rollout(
         policy=policy,
         epsilon=epsilon,
         max_steps=max_steps,
-        run_id=out.name,
     )
-    total = len(runnable) * episodes_per_task
     counts = {"done": 0, "success": 0}
     with Progress(
         TextColumn("[bold]rollout"),
@@ -140,8 +162,11 @@ def rollout(
         TimeElapsedColumn(),
         transient=False,
     ) as progress:
-        bar = progress.add_task("rollout", total=total, rate="0.0", success="-")
+        bar = progress.add_task("rollout", total=None, rate="0.0", success="-")
         start = time.perf_counter()
+
+        def on_plan(total: int, already: int) -> None:
+            progress.update(bar, total=total, completed=already)
 
         def on_done(summary: EpisodeSummary) -> None:
             counts["done"] += 1
@@ -162,11 +187,40 @@ def rollout(
             workers=workers,
             ray_address=ray_address,
             resume=resume,
+            retry_errors=retry_errors,
+            heartbeat_timeout=worker_timeout,
             on_done=on_done,
+            on_plan=on_plan,
         )
-        progress.update(bar, completed=total)
-    n = len(result.episodes)
+    for line in result.notices:
+        click.echo(f"warning: {line}", err=True)
+    n, totals = len(result.episodes), result.totals
     click.echo(
-        f"{n} episode(s) in {result.seconds:.1f} s ({n / max(result.seconds, 1e-9):.2f} ep/s); "
-        f"success {result.successes}/{n}, errors {result.errors}, resumed past {result.skipped}; logs in {out}"
+        f"{n} episode(s) run in {result.seconds:.1f} s ({n / max(result.seconds, 1e-9):.2f} ep/s), "
+        f"{result.skipped} already done; run {result.run_id}: {totals.episodes} episode(s) logged, "
+        f"success {totals.successes}/{totals.episodes}, errors {totals.errors}; logs in {out}"
     )
+    if totals.errors:
+        for eid, first in totals.error_examples:
+            click.echo(f"  error episode {eid}: {first}", err=True)
+        click.echo(
+            f"  (every error: LogReader({str(out)!r}).episodes() -> .error; "
+            "rerun them with --resume --retry-errors)",
+            err=True,
+        )
+
+
+def _check_apps(
+    apps: tuple[str, ...] | None, present: set[str], split: str, tasks_dir: Path
+) -> None:
+    """Name an --apps value that no task of the split has, with the close matches."""
+    import difflib
+
+    for app in apps or ():
+        if app not in present:
+            close = difflib.get_close_matches(app, sorted(present), n=3)
+            hint = f"; did you mean {' or '.join(close)}?" if close else ""
+            raise CuaBenchError(
+                f"--apps: no task of app {app!r} in split {split} of {tasks_dir}{hint} "
+                f"(apps there: {', '.join(sorted(present))})"
+            )

@@ -3,10 +3,13 @@
 The reader works on a log directory that may still be growing: it sees every episode
 whose row has been written, and ignores the steps of an episode still in progress.
 Files from older schema versions are upgraded as they are read; newer ones are refused.
+Every column read is verified against its checksum; shards written before checksums
+(log format 1) are read unverified and reported once per reader.
 """
 
 from __future__ import annotations
 
+import warnings
 from collections import defaultdict
 from collections.abc import Iterator, Sequence
 from pathlib import Path
@@ -18,7 +21,7 @@ import pyarrow as pa
 import pyarrow.compute as pc
 
 from cua_bench.errors import CuaBenchError
-from cua_bench.logs.tables import read_batches, read_table, shard_paths
+from cua_bench.logs.tables import ShardInfo, read_batches, read_table, shard_paths
 from cua_bench.logs.writer import TABLES
 from cua_bench.schema import Episode, Label, Step, Verdict, from_table, upgrade_table
 
@@ -87,6 +90,10 @@ def _grouped(table: pa.Table, ids: pa.ChunkedArray, item: pa.StructType) -> pa.L
     return pa.ListArray.from_arrays(offsets, values, type=pa.list_(item))
 
 
+class UnverifiedLogWarning(UserWarning):
+    """A log holds shards written before checksums: they cannot be verified."""
+
+
 class LogReader:
     """Read a log directory written by :class:`~cua_bench.logs.LogWriter`."""
 
@@ -94,14 +101,62 @@ class LogReader:
         self.root = Path(root)
         if not self.root.is_dir():
             raise CuaBenchError(f"{self.root}: no such log directory")
+        self.unverified_shards: set[Path] = set()
+        """Shards read so far that carry no checksums (log format 1)."""
 
     # ---------------------------------------------------------------- tables
+
+    def _note(self, infos: dict[Path, ShardInfo]) -> None:
+        new = {p for p, info in infos.items() if info.format == 1} - self.unverified_shards
+        if new and not self.unverified_shards:
+            warnings.warn(
+                f"{self.root}: shards written before log format 2 carry no checksums and "
+                f"are read unverified (first: {sorted(new)[0]})",
+                UnverifiedLogWarning,
+                stacklevel=3,
+            )
+        self.unverified_shards |= new
 
     def table(self, name: str, columns: Sequence[str] | None = None) -> pa.Table:
         """A whole table (episodes, steps, verdicts, labels, rewards) at the current schema."""
         if name not in TABLES:
             raise CuaBenchError(f"unknown log table {name!r}; choose from {sorted(TABLES)}")
-        return read_table(self.root / name, TABLES[name], columns)
+        infos: dict[Path, ShardInfo] = {}
+        table = read_table(self.root / name, TABLES[name], columns, infos=infos)
+        self._note(infos)
+        return table
+
+    def steps_table(self, columns: Sequence[str] | None = None) -> pa.Table:
+        """Step rows of every complete episode, from the write of its latest episode
+        row (an episode re-run on resume reads as its last run, as episodes do)."""
+        cols = list(columns) if columns else None
+        if cols and "episode_id" not in cols:
+            cols = ["episode_id", *cols]
+        parts, batch_ids = [], []
+        infos: dict[Path, ShardInfo] = {}
+        for path in shard_paths(self.root / "steps"):
+            infos[path] = info = ShardInfo()
+            for batch in read_batches(path, cols, info=info):
+                batch_ids.append(np.full(batch.num_rows, len(parts), dtype=np.int64))
+                parts.append(upgrade_table(pa.Table.from_batches([batch]), Step, file=path))
+        self._note(infos)
+        if not parts:
+            empty = Step.arrow_schema().empty_table()
+            return empty.select(list(columns)) if columns else empty
+        table = pa.concat_tables(parts)
+        if cols:
+            table = table.select(cols)
+        seq = pa.array(np.concatenate(batch_ids))
+        ids = self.episodes_table(["episode_id"]).column("episode_id").combine_chunks()
+        pos = pc.index_in(table.column("episode_id"), value_set=ids)
+        # the last batch that holds each episode wins; steps of episodes with no row are dropped
+        last = np.full(len(ids), -1, dtype=np.int64)
+        valid = pc.is_valid(pos).to_numpy(zero_copy_only=False)
+        pos_np = pos.fill_null(0).to_numpy(zero_copy_only=False)
+        np.maximum.at(last, pos_np[valid], seq.to_numpy()[valid])
+        keep = valid & (last[pos_np] == seq.to_numpy())
+        table = table.filter(pa.array(keep))
+        return table.select(list(columns)) if columns else table
 
     def episodes_table(self, columns: Sequence[str] | None = None) -> pa.Table:
         """Episode rows, one per episode id (the last written wins, e.g. after a resume)."""
@@ -167,11 +222,14 @@ class LogReader:
     def _step_locations(self) -> dict[str, tuple[Path, int]]:
         """episode id -> (steps shard, batch index); each episode's steps are one batch."""
         where: dict[str, tuple[Path, int]] = {}
+        infos: dict[Path, ShardInfo] = {}
         for path in shard_paths(self.root / "steps"):
-            for i, batch in enumerate(read_batches(path)):
+            infos[path] = info = ShardInfo()
+            for i, batch in enumerate(read_batches(path, ["episode_id"], info=info)):
                 ids = pc.unique(batch.column("episode_id")).to_pylist()
                 for eid in ids:
                     where[eid] = (path, i)
+        self._note(infos)
         return where
 
     def steps(self, episode_id: str) -> list[Step]:
@@ -183,11 +241,10 @@ class LogReader:
         if location is None:
             return []
         path, index = location
-        for i, batch in enumerate(read_batches(path)):
-            if i == index:
-                table = upgrade_table(pa.Table.from_batches([batch]), Step, file=path)
-                table = table.filter(pc.equal(table.column("episode_id"), episode_id))
-                return sorted(from_table(table, Step), key=lambda s: s.index)  # type: ignore[attr-defined]
+        for batch in read_batches(path, only_batch=index):
+            table = upgrade_table(pa.Table.from_batches([batch]), Step, file=path)
+            table = table.filter(pc.equal(table.column("episode_id"), episode_id))
+            return sorted(from_table(table, Step), key=lambda s: s.index)  # type: ignore[attr-defined]
         return []
 
     def iter_episodes(self) -> Iterator[tuple[Episode, list[Step]]]:
@@ -212,6 +269,15 @@ class LogReader:
     # ---------------------------------------------------------------- datasets
 
     def dataset(self, name: str = "episodes") -> datasets.Dataset:
-        """A table as a ``datasets.Dataset`` (screenshots decode as images)."""
-        table = self.episodes_table() if name == "episodes" else self.table(name)
-        return datasets.Dataset(table)
+        """A table as a ``datasets.Dataset`` (screenshots decode as images), with the
+        latest row of each key, as the ``*_table`` methods give it."""
+        latest_rows = {
+            "episodes": self.episodes_table,
+            "steps": self.steps_table,
+            "verdicts": self.verdicts_table,
+            "labels": self.labels_table,
+            "rewards": self.rewards_table,
+        }
+        if name not in latest_rows:
+            raise CuaBenchError(f"unknown log table {name!r}; choose from {sorted(latest_rows)}")
+        return datasets.Dataset(latest_rows[name]())

@@ -7,31 +7,60 @@ it grows: a reader takes every complete record batch and stops at a truncated ta
 Each batch is flushed to the OS as soon as it is written, so a killed writer loses at
 most the batch it was writing.
 
+Every batch carries checksums of its columns (:mod:`cua_bench.logs.integrity`); a reader
+verifies the columns it reads. A writer holds an exclusive ``flock`` on its partial
+shard, so recovery can tell a live writer's shard from a dead one's. A shard is renamed
+to ``.arrow`` only when every append to it succeeded: after a failed write (a full disk)
+it stays partial, and resuming keeps its complete batches.
+
 Shard names start with the writer's creation time, so sorting names orders shards by
 when they were started.
 """
 
 from __future__ import annotations
 
+import contextlib
+import fcntl
+import mmap
 import os
 import time
 import uuid
-from collections.abc import Iterator, Sequence
+from collections.abc import Callable, Iterator, Sequence
+from dataclasses import dataclass
 from pathlib import Path
 from typing import IO
 
 import pyarrow as pa
 
 from cua_bench.errors import SchemaError
+from cua_bench.logs.integrity import (
+    CHECKSUM_KEY,
+    EOS,
+    LOG_FORMAT_KEY,
+    CorruptShardError,
+    checksummed,
+    log_format,
+    schema_digest,
+    seal,
+    stream_schema,
+    verify,
+)
 from cua_bench.schema import Record, to_table, upgrade_table
 
 FINAL = ".arrow"
 PARTIAL = ".arrow.partial"
+_CREATE = os.O_WRONLY | os.O_CREAT | os.O_EXCL | os.O_NOFOLLOW | os.O_CLOEXEC
 
 
 def new_writer_id() -> str:
     """Sortable, unique id: creation time, process id, random suffix."""
     return f"{time.time_ns():020d}-{os.getpid()}-{uuid.uuid4().hex[:6]}"
+
+
+def create_exclusive(path: Path) -> IO[bytes]:
+    """A new file opened for writing; never an existing file, never through a symlink."""
+    fd = os.open(path, _CREATE, 0o666)
+    return os.fdopen(fd, "wb")
 
 
 class ShardWriter:
@@ -59,6 +88,8 @@ class ShardWriter:
         self._path: Path | None = None
         self._rows = 0
         self._bytes = 0
+        self._failed = False
+        self._schema_sum = schema_digest(cls.arrow_schema())
 
     @property
     def current_shard(self) -> Path | None:
@@ -79,8 +110,9 @@ class ShardWriter:
         self.directory.mkdir(parents=True, exist_ok=True)
         self._path = self.directory / f"{self.writer_id}-{self._seq:05d}{PARTIAL}"
         self._seq += 1
-        self._fh = open(self._path, "wb")  # noqa: SIM115 - closed in finish_shard
-        self._ipc = pa.ipc.new_stream(self._fh, self.cls.arrow_schema())
+        self._fh = create_exclusive(self._path)
+        fcntl.flock(self._fh.fileno(), fcntl.LOCK_EX | fcntl.LOCK_NB)  # "a writer is alive"
+        self._ipc = pa.ipc.new_stream(self._fh, stream_schema(self.cls.arrow_schema()))
         self._flush()
         self._rows = self._bytes = 0
 
@@ -94,30 +126,59 @@ class ShardWriter:
         """Write ``records`` as one record batch and flush it."""
         if not records:
             return
-        if self._ipc is None:
-            self._open()
-        table = to_table(records, self.cls)
-        assert self._ipc is not None
-        for batch in table.combine_chunks().to_batches(max_chunksize=len(records)):
-            self._ipc.write_batch(batch)
-        self._flush()
+        if self._failed:
+            raise OSError(f"{self._path}: an earlier write to this shard failed")
+        try:
+            if self._ipc is None:
+                self._open()
+            table = to_table(records, self.cls)
+            assert self._ipc is not None
+            for batch in table.combine_chunks().to_batches(max_chunksize=len(records)):
+                sealed, meta = seal(batch, self._schema_sum)
+                self._ipc.write_batch(sealed, custom_metadata=meta)
+            self._flush()
+        except BaseException:
+            self._failed = True  # never finish a shard whose last batch may be half written
+            raise
         self._rows += table.num_rows
         self._bytes += table.nbytes
 
     def finish_shard(self) -> None:
-        """Finish the current shard (rename it to ``.arrow``); the next append starts a new one."""
-        if self._ipc is None:
+        """Finish the current shard (rename it to ``.arrow``); the next append starts a new one.
+
+        After a failed append the shard is left partial (closed, not renamed): recovery
+        keeps its complete batches.
+        """
+        if self._fh is None:
             return
-        assert self._fh is not None and self._path is not None
-        self._ipc.close()
-        self._flush()
-        self._fh.close()
+        assert self._path is not None
+        if self._failed:
+            self.abandon()
+            return
+        assert self._ipc is not None
+        try:
+            self._ipc.close()
+            self._flush()
+        except BaseException:
+            self._failed = True
+            self.abandon()
+            raise
         final = self._path.with_name(self._path.name.removesuffix(PARTIAL) + FINAL)
         if self.compact:
             _rewrite(self._path, final, fsync=self.fsync)
         else:
             self._path.rename(final)
+        self._fh.close()  # releases the lock once the shard has its final name
         self._ipc = self._fh = self._path = None
+
+    def abandon(self) -> None:
+        """Close the current shard without finishing it: it stays partial."""
+        if self._fh is not None:
+            # the flush of a full disk may fail: the shard stays partial either way
+            with contextlib.suppress(OSError):
+                self._fh.close()
+        self._ipc = self._fh = self._path = None
+        self._failed = False
 
     def close(self) -> None:
         """Finish the current shard."""
@@ -137,8 +198,95 @@ def shard_paths(directory: str | Path) -> list[Path]:
     return sorted(shards, key=lambda p: p.name.removesuffix(PARTIAL).removesuffix(FINAL))
 
 
-def read_batches(path: Path) -> Iterator[pa.RecordBatch]:
-    """Complete record batches of one shard; a partial shard may end mid-batch."""
+def writer_alive(path: Path) -> bool:
+    """Whether a live writer holds ``path`` (a partial shard) open."""
+    try:
+        fd = os.open(path, os.O_RDONLY | os.O_NOFOLLOW | os.O_CLOEXEC)
+    except FileNotFoundError:
+        return False
+    try:
+        fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
+    except BlockingIOError:
+        return True
+    finally:
+        os.close(fd)
+    return False
+
+
+# what pyarrow raises on bytes that are not a valid stream (a damaged header can give
+# any of these: an invalid flatbuffer, an impossible type, a name that is not UTF-8)
+_UNREADABLE = (pa.ArrowException, OSError, UnicodeDecodeError, ValueError)
+
+
+MAX_TAIL_PROBES = 100_000
+
+
+def is_crash_tail(path: Path, offset: int) -> bool:
+    """Whether the bytes of ``path`` from ``offset`` on are what a writer killed
+    mid-batch leaves: the start of one message and no complete message after it.
+
+    A complete message further on means the bytes at ``offset`` were damaged, not cut.
+    """
+    with open(path, "rb") as fh:
+        size = os.fstat(fh.fileno()).st_size
+        if size - offset <= 8:
+            return True
+        with mmap.mmap(fh.fileno(), 0, access=mmap.ACCESS_READ) as data:
+            if data[offset : offset + 4] != b"\xff\xff\xff\xff":
+                return False  # every message starts with the continuation marker
+            whole = pa.py_buffer(data)
+            try:
+                pos, probes = data.find(b"\xff\xff\xff\xff", offset + 4), 0
+                while pos != -1 and probes < MAX_TAIL_PROBES:
+                    probes += 1
+                    if data[pos : pos + 8] == EOS:
+                        return False  # a finished stream's end after the bad bytes
+                    try:
+                        pa.ipc.read_message(pa.BufferReader(whole.slice(pos)))
+                        return False
+                    except (*_UNREADABLE, EOFError):
+                        pass
+                    pos = data.find(b"\xff\xff\xff\xff", pos + 1)
+                return probes < MAX_TAIL_PROBES
+            finally:
+                del whole
+
+
+@dataclass
+class ShardInfo:
+    """What reading a shard found out about it."""
+
+    format: int = 0
+    verified: bool = True
+    batches: int = 0
+    clean_end: bool = True  # False: a partial shard's tail was cut (a killed writer)
+
+
+def read_batches(
+    path: Path,
+    columns: Sequence[str] | None = None,
+    *,
+    verify_checksums: bool = True,
+    info: ShardInfo | None = None,
+    only_batch: int | None = None,
+    on_corrupt: Callable[[CorruptShardError], None] | None = None,
+) -> Iterator[pa.RecordBatch]:
+    """Complete record batches of one shard, their ``columns`` (all when None) verified
+    (with ``only_batch``, just that batch: the others are skipped unread).
+
+    A partial shard may end mid-batch (a writer is writing it or was killed): that tail
+    is skipped. Anything else unreadable or not matching its checksums raises
+    :class:`CorruptShardError` with the file and the byte offset; with ``on_corrupt``
+    (salvage) the error is passed to it instead, a damaged batch is skipped and reading
+    goes on while the stream's framing allows.
+    """
+
+    def fail(err: CorruptShardError) -> None:
+        if on_corrupt is None:
+            raise err
+        on_corrupt(err)
+
+    info = info if info is not None else ShardInfo()
     partial = path.name.endswith(PARTIAL)
     try:
         source = pa.memory_map(str(path), "r")
@@ -147,45 +295,152 @@ def read_batches(path: Path) -> Iterator[pa.RecordBatch]:
         if partial:
             final = path.with_name(path.name.removesuffix(PARTIAL) + FINAL)
             if final.exists():
-                yield from read_batches(final)
+                yield from read_batches(
+                    final,
+                    columns,
+                    verify_checksums=verify_checksums,
+                    info=info,
+                    only_batch=only_batch,
+                )
             return  # finished (or emptied) meanwhile
         raise
     with source:
         try:
             reader = pa.ipc.open_stream(source)
-        except (pa.ArrowInvalid, OSError) as err:
-            if partial:
+            schema = reader.schema
+            _ = schema.names  # a damaged name is not UTF-8: fail here, not in a caller
+        except _UNREADABLE as err:
+            if partial and is_crash_tail(path, 0):
+                info.clean_end = False
                 return  # created but its schema not yet flushed
-            raise SchemaError(f"not a readable Arrow stream: {err}", file=path) from None
+            fail(
+                CorruptShardError(
+                    f"not a readable Arrow stream: {err}", file=path, offset=0, batch=0
+                )
+            )
+            return
+        info.format = log_format(schema, file=path)
+        checked = checksummed(info.format) and verify_checksums
+        schema_sum = schema_digest(schema) if checked else None
+        info.verified = checked
+        index = 0
         while True:
+            offset = source.tell()
             try:
-                batch = reader.read_next_batch()
+                batch, meta = reader.read_next_batch_with_custom_metadata()
             except StopIteration:
+                if not partial and not _ends_with_eos(source, offset, source.tell()):
+                    fail(
+                        CorruptShardError(
+                            "the shard ends without the end-of-stream marker (truncated)",
+                            file=path,
+                            offset=offset,
+                            batch=index,
+                        )
+                    )
                 return
-            except (pa.ArrowInvalid, OSError) as err:
-                if partial:
+            except _UNREADABLE as err:
+                if partial and is_crash_tail(path, offset):
+                    info.clean_end = False
                     return  # the tail a writer had not finished (or was killed writing)
-                raise SchemaError(f"truncated or corrupt shard: {err}", file=path) from None
-            yield batch
+                fail(
+                    CorruptShardError(
+                        f"truncated or corrupt shard: {err}", file=path, offset=offset, batch=index
+                    )
+                )
+                return
+            if only_batch is not None and index != only_batch:
+                index += 1
+                continue
+            try:
+                if checked:
+                    verify(
+                        batch,
+                        meta,
+                        columns,
+                        file=path,
+                        offset=offset,
+                        index=index,
+                        schema_sum=schema_sum,
+                    )
+                elif not checksummed(info.format):
+                    if meta is not None and CHECKSUM_KEY in meta:
+                        # checksummed batches in a shard that says format 1: its header
+                        # was damaged; never let that switch verification off
+                        raise CorruptShardError(
+                            "the shard's log format metadata is damaged",
+                            file=path,
+                            offset=offset,
+                            batch=index,
+                        )
+                    _validate_unverified(batch, columns, path, offset, index)
+            except CorruptShardError as err:
+                fail(err)
+                index += 1
+                continue
+            info.batches += 1
+            index += 1
+            yield batch if columns is None else _select(batch, columns)
+            if only_batch is not None:
+                return
 
 
-def read_shard(path: Path, cls: type[Record], columns: Sequence[str] | None = None) -> pa.Table:
+def _ends_with_eos(source: pa.MemoryMappedFile, start: int, end: int) -> bool:
+    """Whether the stream ended by reading the end-of-stream marker at ``start``."""
+    size = source.size()
+    return end == size == start + 8 and bytes(source.read_at(8, start)) == EOS
+
+
+def _select(batch: pa.RecordBatch, columns: Sequence[str]) -> pa.RecordBatch:
+    present = [c for c in columns if c in batch.schema.names]
+    return batch.select(present)
+
+
+def _validate_unverified(
+    batch: pa.RecordBatch, columns: Sequence[str] | None, path: Path, offset: int, index: int
+) -> None:
+    """Without checksums, at least refuse a batch whose structure is invalid (so a bad
+    offset is an error, not a crash of the interpreter)."""
+    try:
+        (batch if columns is None else _select(batch, columns)).validate(full=True)
+    except pa.ArrowInvalid as err:
+        raise CorruptShardError(
+            f"invalid batch: {err}", file=path, offset=offset, batch=index
+        ) from None
+
+
+def read_shard(
+    path: Path,
+    cls: type[Record],
+    columns: Sequence[str] | None = None,
+    *,
+    info: ShardInfo | None = None,
+) -> pa.Table:
     """One shard as a table at the current schema version (upgraded if older)."""
-    batches = list(read_batches(path))
+    batches = list(read_batches(path, columns, info=info))
     if not batches:
         return upgrade_table(cls.arrow_schema().empty_table(), cls, file=path).select(
             columns or cls.arrow_schema().names
         )
     table = pa.Table.from_batches(batches).combine_chunks()
-    table = upgrade_table(table, cls, file=path)
+    table = upgrade_table(table, cls, file=path)  # fills the columns not read with nulls
     return table.select(list(columns)) if columns else table
 
 
 def read_table(
-    directory: str | Path, cls: type[Record], columns: Sequence[str] | None = None
+    directory: str | Path,
+    cls: type[Record],
+    columns: Sequence[str] | None = None,
+    *,
+    infos: dict[Path, ShardInfo] | None = None,
 ) -> pa.Table:
     """Every complete row of a table directory, oldest shard first."""
-    tables = [read_shard(p, cls, columns) for p in shard_paths(directory)]
+    tables = []
+    for p in shard_paths(directory):
+        info = ShardInfo()
+        tables.append(read_shard(p, cls, columns, info=info))
+        if infos is not None:
+            infos[p] = info
     if not tables:
         schema = cls.arrow_schema()
         empty = schema.empty_table()
@@ -196,36 +451,80 @@ def read_table(
 COMPACT_BATCH_ROWS = 4096
 
 
+def write_shard(
+    final: Path,
+    batches: Sequence[pa.RecordBatch],
+    *,
+    compact: bool = True,
+    fsync: bool = False,
+    checksums: bool = True,
+) -> None:
+    """Write ``batches`` as a finished shard at ``final`` through an exclusively created
+    temporary file and a rename; checksummed unless they come from an unverified
+    (format 1) shard, which stays format 1 so it is never passed off as verified."""
+    tmp = final.with_name(f".{final.name}.{uuid.uuid4().hex[:8]}.tmp")
+    schema = stream_schema(batches[0].schema) if checksums else batches[0].schema
+    schema_sum = schema_digest(schema)
+    try:
+        with create_exclusive(tmp) as fh:
+            with pa.ipc.new_stream(fh, schema) as ipc:
+                if compact:
+                    table = pa.Table.from_batches(batches).combine_chunks()
+                    out = table.to_batches(max_chunksize=COMPACT_BATCH_ROWS)
+                else:
+                    out = list(batches)
+                for batch in out:
+                    if checksums:
+                        sealed, meta = seal(batch, schema_sum)
+                        ipc.write_batch(sealed, custom_metadata=meta)
+                    else:
+                        ipc.write_batch(batch)
+            fh.flush()
+            if fsync:
+                os.fsync(fh.fileno())
+        os.replace(tmp, final)
+    except BaseException:
+        tmp.unlink(missing_ok=True)
+        raise
+
+
+def write_back(
+    final: Path,
+    batches: Sequence[pa.RecordBatch],
+    source_format: int,
+    *,
+    compact: bool = False,
+    fsync: bool = False,
+) -> None:
+    """Write batches read from a shard of ``source_format`` as a finished shard; a
+    format 1 (unverified) shard stays format 1, so it is never passed off as verified."""
+    checksums = checksummed(source_format)
+    if not checksums:
+        meta = dict(batches[0].schema.metadata or {})
+        meta.pop(LOG_FORMAT_KEY, None)
+        batches = [b.replace_schema_metadata(meta) for b in batches]
+    write_shard(final, batches, compact=compact, fsync=fsync, checksums=checksums)
+
+
 def _rewrite(partial: Path, final: Path, *, compact: bool = True, fsync: bool = False) -> None:
-    """Write the complete batches of ``partial`` to ``final`` (through a temporary
-    file and a rename), as large batches when ``compact``, then remove ``partial``."""
-    batches = list(read_batches(partial))
-    if not batches:
-        partial.unlink()
-        return
-    tmp = final.with_name("." + final.name + ".tmp")
-    with open(tmp, "wb") as fh:
-        with pa.ipc.new_stream(fh, batches[0].schema) as ipc:
-            if compact:
-                table = pa.Table.from_batches(batches).combine_chunks()
-                for batch in table.to_batches(max_chunksize=COMPACT_BATCH_ROWS):
-                    ipc.write_batch(batch)
-            else:
-                for batch in batches:
-                    ipc.write_batch(batch)
-        fh.flush()
-        if fsync:
-            os.fsync(fh.fileno())
-    os.replace(tmp, final)
+    """Write the complete batches of ``partial`` to ``final`` (as large batches when
+    ``compact``), then remove ``partial``."""
+    info = ShardInfo()
+    batches = list(read_batches(partial, info=info))
+    if batches:
+        write_back(final, batches, info.format, compact=compact, fsync=fsync)
     partial.unlink()
 
 
 def finalize_partial(path: Path, *, compact: bool = False) -> Path:
     """Rewrite a stale partial shard (its writer is gone) as a finished one.
 
-    Only call this when no writer is writing ``path``: it keeps the complete batches,
-    drops a truncated tail and renames the result to ``.arrow``.
+    It keeps the complete batches, drops the cut tail a killed writer leaves and renames
+    the result to ``.arrow``. A shard a live writer holds, or one with damaged bytes
+    (:class:`CorruptShardError`), is refused and left as it is.
     """
+    if writer_alive(path):
+        raise SchemaError("a live writer is still writing this shard", file=path)
     final = path.with_name(path.name.removesuffix(PARTIAL) + FINAL)
     _rewrite(path, final, compact=compact)
     return final

@@ -1,22 +1,34 @@
 """Rollouts: episodes of a policy in an environment, written to trajectory logs."""
 
-from cua_bench.rollout.episode import png_bytes, run_episode
+from cua_bench.rollout.episode import EpisodeInterrupted, png_bytes, run_episode
+from cua_bench.rollout.manifest import RunManifest, read_manifest, write_manifest
 from cua_bench.rollout.runner import (
-    EpisodeSummary,
-    RolloutConfig,
     RolloutSummary,
-    WorkItem,
+    RunTotals,
+    completed_episodes,
+    make_manifest,
     plan,
     run_rollout,
 )
+from cua_bench.rollout.supervisor import RolloutInterrupted, WorkerFailed
+from cua_bench.rollout.worker import EpisodeSummary, RolloutConfig, WorkItem
 
 __all__ = [
+    "EpisodeInterrupted",
     "EpisodeSummary",
     "RolloutConfig",
+    "RolloutInterrupted",
     "RolloutSummary",
+    "RunManifest",
+    "RunTotals",
     "WorkItem",
+    "WorkerFailed",
+    "completed_episodes",
+    "make_manifest",
     "plan",
     "png_bytes",
+    "read_manifest",
     "run_episode",
     "run_rollout",
+    "write_manifest",
 ]

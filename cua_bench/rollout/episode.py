@@ -11,6 +11,7 @@ from __future__ import annotations
 import io
 import time
 import traceback
+from collections.abc import Callable
 from datetime import datetime, timezone
 from typing import Any
 
@@ -35,6 +36,10 @@ def png_bytes(frame: Any) -> bytes:
     return buf.getvalue()
 
 
+class EpisodeInterrupted(Exception):
+    """The run was asked to stop: the episode in progress is abandoned, never logged."""
+
+
 def _now() -> str:
     return datetime.now(timezone.utc).isoformat(timespec="milliseconds")
 
@@ -49,8 +54,15 @@ def run_episode(
     episode_id: str,
     env_id: str,
     run_id: str | None = None,
+    should_stop: Callable[[], bool] | None = None,
+    heartbeat: Callable[[], None] | None = None,
 ) -> tuple[Episode, list[Step]]:
-    """Run one episode and return its records (nothing is written here)."""
+    """Run one episode and return its records (nothing is written here).
+
+    ``should_stop`` is asked before every step: when it says yes the episode raises
+    :class:`EpisodeInterrupted`. ``heartbeat`` is called at every step, so a supervisor
+    can tell a slow worker from a hung one.
+    """
     steps: list[Step] = []
     started = _now()
     outcome, error, success, detail = "truncated", None, None, None
@@ -59,6 +71,10 @@ def run_episode(
         obs, info = env.reset(seed=seed, options={"task": task})
         policy.reset(task, env, seed)
         for index in range(max_steps):
+            if should_stop is not None and should_stop():
+                raise EpisodeInterrupted(episode_id)
+            if heartbeat is not None:
+                heartbeat()
             t0 = time.perf_counter()
             out = policy.act(obs)
             shot = png_bytes(obs["screenshot"])
@@ -85,6 +101,8 @@ def run_episode(
                 break
         final = png_bytes(obs["screenshot"])
         success, detail = info.get("success"), info.get("success_detail")
+    except EpisodeInterrupted:
+        raise
     except Exception as err:  # the environment failed: record it, never score it
         outcome = "error"
         error = f"{type(err).__name__}: {err}\n{traceback.format_exc(limit=4)}"

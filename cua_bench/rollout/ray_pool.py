@@ -1,0 +1,76 @@
+"""Rollout workers as Ray actors, for runs spread over a cluster."""
+
+from __future__ import annotations
+
+import contextlib
+from collections.abc import Callable, Iterator
+from typing import Any
+
+from cua_bench.errors import CuaBenchError
+from cua_bench.rollout.supervisor import RolloutInterrupted, WorkerFailed
+from cua_bench.rollout.worker import EpisodeSummary, RayEpisodeWorker, RolloutConfig, WorkItem
+
+
+def _first_line(err: BaseException) -> str:
+    text = str(err).strip()
+    return text.splitlines()[0] if text else type(err).__name__
+
+
+def _ray() -> Any:
+    try:
+        import ray
+    except ImportError:
+        raise CuaBenchError("--ray needs Ray: pip install 'cua-bench[ray]'") from None
+    return ray
+
+
+@contextlib.contextmanager
+def ray_session(address: str, workers: int) -> Iterator[None]:
+    """Connect to Ray (a cluster address, ``auto``, or ``local`` to start one here)
+    before anything is written; shut down what this process started."""
+    ray = _ray()
+    started_here = not ray.is_initialized()
+    if started_here:
+        try:
+            ray.init(
+                address=None if address == "local" else address,
+                num_cpus=workers if address == "local" else None,
+                include_dashboard=False,
+                log_to_driver=False,
+                ignore_reinit_error=True,
+            )
+        except (ConnectionError, RuntimeError, ValueError) as err:
+            raise CuaBenchError(
+                f"--ray {address}: cannot connect to a Ray cluster ({_first_line(err)}); "
+                "start one with `ray start --head`, or use --ray local"
+            ) from None
+    try:
+        yield
+    finally:
+        if started_here:
+            ray.shutdown()
+
+
+def run_ray(
+    config: RolloutConfig,
+    items: list[WorkItem],
+    workers: int,
+    on_done: Callable[[EpisodeSummary], None],
+) -> None:
+    """Run ``items`` on ``workers`` Ray actors (inside :func:`ray_session`)."""
+    ray = _ray()
+    from ray.util import ActorPool
+
+    actor_cls = ray.remote(num_cpus=1)(RayEpisodeWorker)
+    actors = [actor_cls.remote(config) for _ in range(workers)]
+    try:
+        for summary in ActorPool(actors).map_unordered(lambda a, item: a.run.remote(item), items):
+            on_done(summary)
+    except KeyboardInterrupt:
+        raise RolloutInterrupted("interrupted") from None
+    except ray.exceptions.RayError as err:
+        raise WorkerFailed(f"a Ray worker failed: {_first_line(err)}") from None
+    finally:
+        # dead actors' partial shards are finished by the next resume
+        with contextlib.suppress(Exception):
+            ray.get([a.close.remote() for a in actors], timeout=30)
