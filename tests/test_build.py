@@ -128,3 +128,21 @@ def test_failure_mid_write_leaves_old_output_and_no_temp(tmp_path, catalog, monk
         build_splits(out, catalog, apps=["notes", "calendar"], overwrite=True)
     assert digest(out) == before
     assert [p.name for p in tmp_path.iterdir()] == ["o"]
+
+
+def test_two_builds_to_one_out_at_once_never_replace_each_other(tmp_path):
+    """The landed build checked --out only on entry: both exited 0, the second silently
+    replaced the first."""
+    import subprocess
+
+    from rolloutproc import cli_command
+
+    out = tmp_path / "tasks"
+    args = [*cli_command(), "build-splits", "--out", str(out), "--apps", "notes", "--os", "linux"]
+    procs = [subprocess.Popen(args, stderr=subprocess.PIPE, text=True) for _ in range(2)]
+    results = [(p.wait(timeout=120), p.stderr.read()) for p in procs]
+    assert sorted(code for code, _ in results) == [0, 2], results
+    loser = next(err for code, err in results if code == 2)
+    assert "already exists" in loser or "appeared while this command ran" in loser
+    assert datasets.load_dataset(str(out))["calibration"].num_rows == 20
+    assert not [p for p in tmp_path.iterdir() if p.name.startswith(".")]

@@ -76,11 +76,12 @@ def resume(task_dir: Path, out: Path) -> None:
     assert_complete(out)
 
 
-def test_ctrl_c_stops_every_worker_promptly_and_resume_completes(tmp_path, task_dir):
+@pytest.mark.parametrize("workers", [1, 2])
+def test_ctrl_c_stops_every_worker_promptly_and_resume_completes(tmp_path, task_dir, workers):
     out = tmp_path / "logs"
-    proc = rp.start(*rollout_args(task_dir, out, "--workers", "2"))
+    proc = rp.start(*rollout_args(task_dir, out, "--workers", str(workers)))
     try:
-        workers = rp.worker_pids(proc.pid, 2)
+        workers = rp.worker_pids(proc.pid, workers) if workers > 1 else []
         rp.wait_for_episodes(proc, out, 2)
         t0 = time.monotonic()
         os.killpg(proc.pid, signal.SIGINT)  # what a terminal's Ctrl-C does

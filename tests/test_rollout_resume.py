@@ -156,9 +156,7 @@ def test_cli_accepts_the_gymnasium_id_of_the_environment(tmp_path, task_dir):
     assert read_manifest(out).env == "sim" and "1 episode(s) logged" in res.stdout
 
 
-def test_resume_sets_a_damaged_shard_aside_and_runs_its_lost_episodes_again(
-    tmp_path, editor_tasks
-):
+def test_resume_sets_a_damaged_shard_aside_and_runs_its_lost_episodes_again(tmp_path, editor_tasks):
     """The landed resume kept a damaged partial shard's prefix, deleted the rest and left
     episodes with num_steps > 0 and no steps, never re-run."""
     out = tmp_path / "logs"
@@ -167,12 +165,11 @@ def test_resume_sets_a_damaged_shard_aside_and_runs_its_lost_episodes_again(
     partial = shard.with_name(shard.name + ".partial")
     shard.rename(partial)  # as a killed writer leaves it
     data = bytearray(partial.read_bytes())
-    data[data.index(editor_tasks[1].task_id.encode()) + 2] ^= 0x04  # the second episode
+    at = data.index(editor_tasks[1].task_id.encode())  # in the second episode's steps
+    data[at : at + 8] = bytes(b ^ 0x5A for b in data[at : at + 8])  # 8 corrupted bytes
     partial.write_bytes(bytes(data))
     result = run_rollout(editor_tasks, config(out), resume=True)
-    assert [e.episode_id.split("/")[1] for e in result.episodes] == [
-        f"{editor_tasks[1].task_id}#0"
-    ]
+    assert [e.episode_id.split("/")[1] for e in result.episodes] == [f"{editor_tasks[1].task_id}#0"]
     assert any("set aside damaged shard" in n for n in result.notices)
     assert (out / "damaged" / "steps" / partial.name).stat().st_size == len(data)
     reader = LogReader(out)

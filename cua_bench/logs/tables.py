@@ -257,16 +257,15 @@ class ShardInfo:
     """What reading a shard found out about it."""
 
     format: int = 0
-    verified: bool = True
+    """Log format version (1: before checksums, read unverified)."""
     batches: int = 0
-    clean_end: bool = True  # False: a partial shard's tail was cut (a killed writer)
+    """Complete batches read."""
 
 
 def read_batches(
     path: Path,
     columns: Sequence[str] | None = None,
     *,
-    verify_checksums: bool = True,
     info: ShardInfo | None = None,
     only_batch: int | None = None,
     on_corrupt: Callable[[CorruptShardError], None] | None = None,
@@ -298,7 +297,6 @@ def read_batches(
                 yield from read_batches(
                     final,
                     columns,
-                    verify_checksums=verify_checksums,
                     info=info,
                     only_batch=only_batch,
                 )
@@ -311,7 +309,6 @@ def read_batches(
             _ = schema.names  # a damaged name is not UTF-8: fail here, not in a caller
         except _UNREADABLE as err:
             if partial and is_crash_tail(path, 0):
-                info.clean_end = False
                 return  # created but its schema not yet flushed
             fail(
                 CorruptShardError(
@@ -320,9 +317,8 @@ def read_batches(
             )
             return
         info.format = log_format(schema, file=path)
-        checked = checksummed(info.format) and verify_checksums
+        checked = checksummed(info.format)
         schema_sum = schema_digest(schema) if checked else None
-        info.verified = checked
         index = 0
         while True:
             offset = source.tell()
@@ -341,7 +337,6 @@ def read_batches(
                 return
             except _UNREADABLE as err:
                 if partial and is_crash_tail(path, offset):
-                    info.clean_end = False
                     return  # the tail a writer had not finished (or was killed writing)
                 fail(
                     CorruptShardError(
@@ -363,7 +358,7 @@ def read_batches(
                         index=index,
                         schema_sum=schema_sum,
                     )
-                elif not checksummed(info.format):
+                else:
                     if meta is not None and CHECKSUM_KEY in meta:
                         # checksummed batches in a shard that says format 1: its header
                         # was damaged; never let that switch verification off
