@@ -157,7 +157,7 @@ class Desktop:
 
     def add_window(self, win: Window) -> Window:
         self.windows.append(win)
-        win.dirty = True
+        win.dirty, win.closed = True, False
         self.changed()
         return win
 

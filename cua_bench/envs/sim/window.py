@@ -141,7 +141,10 @@ class Window:
             self.focus_id = None
 
     def widget(self, widget_id: str) -> Widget | None:
-        if self.root is None or self.dirty:
+        # A closed window is never rebuilt: its view may close over state that is gone
+        # (a dialog listing contacts since merged); whoever held on to it sees its last
+        # widgets.
+        if (self.root is None or self.dirty) and not self.closed:
             self.rebuild()
         return self.root.find(widget_id) if self.root else None
 

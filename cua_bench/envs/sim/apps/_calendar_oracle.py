@@ -263,9 +263,7 @@ class CalendarOracle:
 
     def _o_read_file(self, d: Driver, folder: str, file: str) -> Iterator[Action]:
         yield from d.open_app("text_editor")
-        editor = d.desk.focused_window
-        if editor is None:
-            raise OracleError("the text editor did not open")
+        editor = d.front("text_editor")
         yield d.keys("mod", "o")
         yield from self._open_file(d, d.dialog(editor), folder, file)
 

@@ -11,7 +11,6 @@ from typing import Any
 
 from cua_bench.envs.sim import fs as paths
 from cua_bench.envs.sim.apps._file_manager_data import SORTS, TRASH, VIEWS, app_label
-from cua_bench.envs.sim.geometry import Rect
 from cua_bench.envs.sim.oracle import Driver, OracleError
 from cua_bench.envs.sim.widgets import ListView
 from cua_bench.envs.sim.window import Window
@@ -112,17 +111,7 @@ class OracleMixin:
     def _o_drag(
         self, d: Driver, win: Window, key: str, target_list: str, target: str
     ) -> Iterator[Action]:
-        yield from d.show_row(win, "fm.files", key)
-        yield from d.show_row(win, target_list, target)
-        src = win.widget("fm.files")
-        dst = win.widget(target_list)
-        assert isinstance(src, ListView) and isinstance(dst, ListView)
-        r0, r1 = src.row_rect(key, win), dst.row_rect(target, win)
-        if r0 is None or r1 is None:
-            raise OracleError("drag source or target is not in view")
-        x0, y0 = d.visible_point(win, Rect(r0.x, r0.y, min(r0.w, 200), r0.h), "fm.files")
-        x1, y1 = d.visible_point(win, r1, target_list)
-        yield Action(kind="drag", x=float(x0), y=float(y0), end_x=float(x1), end_y=float(y1))
+        yield from d.drag_row(win, "fm.files", key, target_list, target)
 
     def _o_empty_spot(self, d: Driver, win: Window) -> tuple[int, int] | None:
         lv = win.widget("fm.files")
@@ -486,8 +475,7 @@ class OracleMixin:
             info = d.dialog(win)
             yield from d.choose(info, "fm.info.open_with", name)
             if once:
-                close = next(r for n, r in info.chrome_buttons() if n == "close")
-                yield d.click_at(*info.to_screen(close).center)
+                yield d.chrome(info, "close")
                 return
             yield d.click(info, "fm.info.change_all")
             yield from self._o_confirm(d, info, "continue", commit)

@@ -12,8 +12,7 @@ from __future__ import annotations
 from collections.abc import Callable, Iterator
 from typing import Any
 
-from cua_bench.envs.sim.geometry import Rect
-from cua_bench.envs.sim.oracle import Driver, OracleError
+from cua_bench.envs.sim.oracle import Driver, OracleError, first_of
 from cua_bench.envs.sim.window import Window
 from cua_bench.schema import Action, Task
 
@@ -97,18 +96,7 @@ class MailOracle:
 
     def _launch(self, d: Driver) -> Iterator[Action]:
         """Dock, taskbar or Activities: bring up the viewer (the app may be closed)."""
-        desk = d.desk
-        yield from d.clear_overlays()
-        icon = next((r for aid, r in desk.dock_icons() if aid == self.app_id), None)
-        if icon is not None:
-            yield d.click_at(*icon.center)
-            return
-        act = desk.activities_button() or desk.start_button()
-        if act is None:
-            raise OracleError("no way to launch mail")
-        yield d.click_at(*act.center)
-        entry = next(r for aid, r in desk.launcher.entries if aid == self.app_id)
-        yield d.click_at(*entry.center)
+        yield from d.launch(self.app_id)
 
     def _viewer(self, d: Driver) -> Iterator[Action]:
         """Focus the viewer with no dialog in front (a replan may find one open)."""
@@ -204,8 +192,7 @@ class MailOracle:
         if d.mistake == "wrong_place":  # subject and text swapped
             subject, body = body, subject
         yield from self._fill(d, cw, to=to, subject=subject, body=body)
-        close = next(r for n, r in cw.chrome_buttons() if n == "close")
-        yield d.click_at(*cw.to_screen(close).center)
+        yield d.chrome(cw, "close")
         dlg = d.dialog(cw)
         yield d.click(dlg, "confirm.dont_save" if d.mistake == "skip_commit" else "confirm.save")
 
@@ -301,23 +288,16 @@ class MailOracle:
         if d.mistake == "skip_commit":
             return
         if d.mistake == "wrong_place":
-            yield from self._select(d, win, self._neighbour(win, index))
-        key = win.data["selected"]
-        label = (
-            self.words["read"] if not self.selected_message(win)["read"] else self.words["unread"]
-        )
-        yield from d.context(win, "mail.messages", key, label)
+            index = self._neighbour(win, index)
+            yield from self._select(d, win, index)
+        # The row is named by the message, not read back from the selection: an action in
+        # between (an epsilon policy's) may have moved or cleared the selection. The
+        # right-click selects the row, and selecting a message marks it read, so its menu
+        # then offers "Mark as Unread".
+        yield from d.context(win, "mail.messages", f"inbox:{index}", self.words["unread"])
 
     def _drag_to_folder(self, d: Driver, win: Window, key: str, folder: str) -> Iterator[Action]:
-        yield from d.show_row(win, "mail.messages", key)
-        yield from d.show_row(win, "mail.sidebar", folder)
-        src = win.widget("mail.messages").row_rect(key, win)
-        dst = win.widget("mail.sidebar").row_rect(folder, win)
-        if src is None or dst is None:
-            raise OracleError("drag source or target is not in view")
-        x0, y0 = d.visible_point(win, Rect(src.x, src.y, min(src.w, 200), src.h), "mail.messages")
-        x1, y1 = d.visible_point(win, dst, "mail.sidebar")
-        yield Action(kind="drag", x=float(x0), y=float(y0), end_x=float(x1), end_y=float(y1))
+        yield from d.drag_row(win, "mail.messages", key, "mail.sidebar", folder)
 
     def _o_move(self, d: Driver, subject: str, sender: str, folder: str) -> Iterator[Action]:
         win = yield from self._viewer(d)
@@ -437,8 +417,8 @@ class MailOracle:
         dlg = d.dialog(win)
         label = self.tab_label(tab)
         if dlg.data["values"]["tab"] != label:
-            tabs = dlg.widget("settings.tabs")
-            r = next(r for lbl, r in tabs.tab_rects() if lbl == label)
+            tabs = d.widget(dlg, "settings.tabs")
+            r = first_of((r for lbl, r in tabs.tab_rects() if lbl == label), f"tab {label!r}")
             yield d.click_at(*d.visible_point(dlg, r, "settings.tabs"))
         return dlg
 

@@ -428,16 +428,14 @@ class RemindersOracle:
     def _copy_file(self, d: Driver, path: str) -> Iterator[Action]:
         """Open the file in the text editor and copy all of it."""
         yield from d.open_app("text_editor")
-        editor = d.desk.focused_window
-        if editor is None:
-            raise OracleError("the text editor did not open")
+        editor = d.front("text_editor")
         yield d.keys("mod", "o")
         dlg = d.dialog(editor)
         folder = path[2:].rsplit("/", 1)[0]
         if dlg.data.get("folder") != folder:
             yield from d.choose(dlg, "open.folder", folder)
         yield from d.select_row(dlg, "open.files", path.rsplit("/", 1)[1], kind="double_click")
-        doc = d.desk.focused_window
+        doc = d.front("text_editor")
         yield d.click(doc, "editor.text")
         yield d.keys("mod", "a")
         yield d.keys("mod", "c")

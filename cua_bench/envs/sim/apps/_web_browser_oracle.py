@@ -16,7 +16,7 @@ from collections.abc import Iterator
 from typing import TYPE_CHECKING, Any
 
 from cua_bench.envs.sim.apps._web_browser_data import DL, page_for, site
-from cua_bench.envs.sim.oracle import Driver, OracleError
+from cua_bench.envs.sim.oracle import Driver, OracleError, first_of
 from cua_bench.envs.sim.window import Window
 from cua_bench.schema import Action, Task
 
@@ -171,7 +171,10 @@ class OracleMixin:
         where = SETTINGS[topic][self.theme_name]
         yield from self._command(d, win, "settings")
         if self.theme_name == "macos":
-            sw = next(w for w in self.main_windows() if w.data.get("kind") == "settings")
+            sw = first_of(
+                (w for w in self.main_windows() if w.data.get("kind") == "settings"),
+                "settings window",
+            )
             yield from d.focus(sw)
             if self.ui(sw).get("pane") != where:
                 yield d.click(sw, f"pane.{where}")
@@ -223,7 +226,7 @@ class OracleMixin:
         tab = self._find(self.tabs, lambda t: domain in t["url"], f"a tab of {domain}")
         if d.mistake == "wrong_place":  # the neighbouring tab
             strip = self.tabs_of(tab["window"])
-            tab = next(t for t in strip if t is not tab and not t["pinned"])
+            tab = first_of((t for t in strip if t is not tab and not t["pinned"]), "other tab")
         win = self.window_for(tab["window"])
         yield from d.focus(win)
         yield d.click(win, f"tab.{tab['id']}", kind="right_click")
@@ -259,7 +262,7 @@ class OracleMixin:
             yield from d.set_field(dlg, "bmdlg.newname", folder)
             yield d.click(dlg, "bmdlg.create")
         target = self.look.bar if d.mistake == "wrong_place" else folder
-        if dlg.widget("bmdlg.folder").value != target:
+        if getattr(d.widget(dlg, "bmdlg.folder"), "value", None) != target:
             yield from d.choose(dlg, "bmdlg.folder", target)
         yield d.click(dlg, "bmdlg.cancel" if d.mistake == "skip_commit" else "bmdlg.ok")
 
@@ -268,7 +271,10 @@ class OracleMixin:
         win = yield from self._browser(d)
         yield from self._command(d, win, "bookmarks")
         if self.theme_name == "linux":
-            lib = next(w for w in self.main_windows() if w.data.get("kind") == "library")
+            lib = first_of(
+                (w for w in self.main_windows() if w.data.get("kind") == "library"),
+                "Library window",
+            )
             yield from d.select_row(lib, "lib.tree", f"folder:{folder}")
             return lib, "lib.list"
         win = self.front_browser()
@@ -324,7 +330,10 @@ class OracleMixin:
             yield from self._command(d, win, "history")
             prefix = "lib" if self.theme_name == "linux" else "hist"
         if self.theme_name == "linux":
-            win = next(w for w in self.main_windows() if w.data.get("kind") == "library")
+            win = first_of(
+                (w for w in self.main_windows() if w.data.get("kind") == "library"),
+                "Library window",
+            )
             yield from d.select_row(win, "lib.tree", "History")
         yield from d.set_field(win, f"{prefix}.search", query)
         return win, f"{prefix}.list"
@@ -379,7 +388,7 @@ class OracleMixin:
             if commit:
                 yield d.click(win, "set.home_save")
         else:
-            if win.widget("set.home_mode").value != "Custom URLs…":
+            if getattr(d.widget(win, "set.home_mode"), "value", None) != "Custom URLs…":
                 yield from d.choose(win, "set.home_mode", "Custom URLs…")
             yield from d.set_field(win, "set.home_field", url)
             if commit:

@@ -1402,8 +1402,7 @@ class CalculatorApp(App):
                     raise OracleError("no View menu in the menu bar")
                 yield d.click_at(*r.center)
             else:
-                r = next(r for n, r in win.chrome_buttons() if n == "menu")
-                yield d.click_at(*win.to_screen(r).center)
+                yield d.chrome(win, "menu")
             yield d.keys("escape")
             return
         yield from self._mode(d, mode)

@@ -1054,7 +1054,7 @@ class ClockApp(App):
             if self.theme_name == "windows":
                 yield from d.select_row(win, "clock.nav", tab)
             else:
-                tabs = win.widget("clock.tabs")
+                tabs = d.widget(win, "clock.tabs")
                 label = TABS[self.theme_name][tab]
                 rect = next((r for lbl, r in tabs.tab_rects() if lbl == label), None)
                 if rect is None:

@@ -26,7 +26,7 @@ from PIL import Image, ImageDraw
 from cua_bench.envs.sim import dialogs
 from cua_bench.envs.sim.apps.base import App
 from cua_bench.envs.sim.geometry import Rect
-from cua_bench.envs.sim.oracle import Driver, OracleError
+from cua_bench.envs.sim.oracle import Driver, OracleError, first_of
 from cua_bench.envs.sim.text import draw_text, fit_text, line_height
 from cua_bench.envs.sim.widgets import (
     Button,
@@ -316,7 +316,10 @@ class ContactsApp(App):
         return any(p is person for p in self.people)
 
     def key_of(self, person: dict[str, Any]) -> str:
-        return str(next(i for i, p in enumerate(self.people) if p is person))
+        for i, p in enumerate(self.people):
+            if p is person:
+                return str(i)
+        raise KeyError("the card is no longer in the contacts")
 
     def person_at(self, key: str) -> dict[str, Any] | None:
         i = int(key)
@@ -559,13 +562,13 @@ class ContactsApp(App):
         person = self.shown_person(win)
         if person is None:
             return
-        others = [p for p in self.sorted_people() if p is not person]
 
         def build(dlg: Window, c: Rect) -> list[Widget]:
             v = dlg.data["values"]
-            rows = [
+            rows = [  # the cards there are now (the list is built again on every change)
                 Row(self.key_of(p), [self.display_name(p), val(p, "email") or val(p, "phone")])
-                for p in others
+                for p in self.sorted_people()
+                if p is not person
             ]
             return [
                 Label(
@@ -1324,12 +1327,24 @@ class ContactsApp(App):
     # -- pieces
 
     def _main(self, d: Driver) -> Iterator[Action]:
-        """Focus the main window (launching the app), with no dialog or edit pending."""
+        """Focus the main window (launching the app), with no dialog or edit pending: one
+        left by an earlier plan (cut short by actions in between, such as an epsilon
+        policy's random ones) is cancelled, and the plan starts from the card list."""
         yield from d.open_app(self.app_id)
         win = self.main_window()
         if win is None:
             raise OracleError("Contacts has no main window")
         yield from d.focus(win)
+        for _ in range(3):
+            if d.desk.dialog_of(d.live(win)) is None:
+                break
+            yield from d.focus(win)  # brings the dialog to the front
+            yield d.keys("escape")
+        else:
+            raise OracleError("a dialog of Contacts does not close")
+        if win.data.get("draft") is not None:
+            yield from d.focus(win)
+            yield d.click(win, "contacts.cancel")
         return win
 
     def _show(self, d: Driver, win: Window, person: dict[str, Any]) -> Iterator[Action]:
@@ -1445,7 +1460,7 @@ class ContactsApp(App):
             raise OracleError("no duplicates to merge")
         first, second = cards[0], cards[1]
         if d.mistake == "wrong_place":  # the duplicate merged into somebody else's card
-            second = next(c for c in self.sorted_people() if not pred(c))
+            second = first_of((c for c in self.sorted_people() if not pred(c)), "other card")
         theme = self.theme_name
         if theme == "macos":
             yield from self._show(d, win, first)
@@ -1483,11 +1498,14 @@ class ContactsApp(App):
         labels = SORT_LABELS[theme] if setting == "sort_by" else ORDER_LABELS[theme]
         if theme == "macos":
             yield from d.menu(win, "Contacts", "Settings…")
-            target = next(w for w in self.main_windows() if w.data.get("kind") == "settings")
+            target = first_of(
+                (w for w in self.main_windows() if w.data.get("kind") == "settings"),
+                "settings window",
+            )
             if target.data.get("tab") != "General":
-                tabs = target.widget("settings.tabs")
-                tab = next(r for label, r in tabs.tab_rects() if label == "General")
-                yield d.click_at(*target.to_screen(tab).center)
+                tabs = d.widget(target, "settings.tabs")
+                tab = first_of((r for label, r in tabs.tab_rects() if label == "General"), "tab")
+                yield d.click_at(*d.visible_point(target, tab, "settings.tabs"))
         else:
             yield d.click(win, "contacts.more")
             yield from self._popup_pick(d, "Settings")

@@ -23,7 +23,7 @@ from cua_bench.envs.sim import dialogs
 from cua_bench.envs.sim import fs as paths
 from cua_bench.envs.sim.apps.base import App
 from cua_bench.envs.sim.geometry import Rect
-from cua_bench.envs.sim.oracle import Driver, OracleError
+from cua_bench.envs.sim.oracle import Driver, OracleError, first_of
 from cua_bench.envs.sim.widgets import (
     Button,
     Dropdown,
@@ -125,7 +125,10 @@ class NotesApp(App):
         return note is not None and any(n is note for n in self.notes)
 
     def key_of(self, note: dict[str, Any]) -> str:
-        return str(next(i for i, n in enumerate(self.notes) if n is note))
+        for i, n in enumerate(self.notes):
+            if n is note:
+                return str(i)
+        raise KeyError("the note is no longer in the notes")
 
     def note_at(self, key: str) -> dict[str, Any] | None:
         if not key.isdigit() or int(key) >= len(self.notes):
@@ -1257,7 +1260,10 @@ class NotesApp(App):
         win = yield from self._main(d)
         note = self._find(pred)
         if d.mistake == "wrong_place":  # filed in the wrong place: another folder
-            folder = next(f for f in self.folder_names() if f not in (folder, note["folder"]))
+            folder = first_of(
+                (f for f in self.folder_names() if f not in (folder, note["folder"])),
+                "other folder",
+            )
         if search is not None:
             yield from d.set_field(win, "notes.search", search)
             yield from d.select_row(win, "notes.list", self.key_of(note))
@@ -1268,13 +1274,7 @@ class NotesApp(App):
         key = self.key_of(note)
         theme = self.theme_name
         if theme == "macos":  # drag the note onto the folder in the sidebar
-            yield from d.show_row(win, "notes.folders", folder)
-            lv_notes, lv_folders = win.widget("notes.list"), win.widget("notes.folders")
-            src = lv_notes.row_rect(key, win)
-            dst = lv_folders.row_rect(folder, win)
-            x0, y0 = d.visible_point(win, Rect(src.x, src.y, min(src.w, 150), src.h), "notes.list")
-            x1, y1 = d.visible_point(win, dst, "notes.folders")
-            yield Action(kind="drag", x=float(x0), y=float(y0), end_x=float(x1), end_y=float(y1))
+            yield from d.drag_row(win, "notes.list", key, "notes.folders", folder, width=150)
         elif theme == "windows":
             yield from d.context(win, "notes.list", key, "Move or Copy…")
             dlg = d.dialog(win)
@@ -1305,7 +1305,7 @@ class NotesApp(App):
     def _delete_folder(self, d: Driver, name: str) -> Iterator[Action]:
         win = yield from self._main(d)
         if d.mistake == "wrong_place":  # the folder next to it
-            name = next(f for f in self.folder_names()[1:] if f != name)
+            name = first_of((f for f in self.folder_names()[1:] if f != name), "other folder")
         label = {"macos": "Delete Folder", "windows": "Delete", "linux": "Delete Notebook"}[
             self.theme_name
         ]
@@ -1398,15 +1398,16 @@ class NotesApp(App):
         if editor is None:
             raise OracleError("no text editor to copy from")
         yield from d.open_app("text_editor")
-        win = d.desk.focused_window
+        win = d.front("text_editor")
         yield d.keys("mod", "o")
         dlg = d.dialog(win)
         folder = paths.parent(path)[2:]
         if dlg.data["folder"] != folder:
             yield from d.choose(dlg, "open.folder", folder)
         yield from d.select_row(dlg, "open.files", paths.name(path), kind="double_click")
-        doc_win = next(
-            w for w in editor.main_windows() if (w.data.get("doc") or {}).get("path") == path
+        doc_win = first_of(
+            (w for w in editor.main_windows() if (w.data.get("doc") or {}).get("path") == path),
+            f"editor window of {path}",
         )
         yield from d.focus(doc_win)
         yield d.click(doc_win, "editor.text")

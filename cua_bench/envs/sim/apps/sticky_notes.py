@@ -24,7 +24,7 @@ from PIL import Image, ImageChops
 from cua_bench.envs.sim import dialogs
 from cua_bench.envs.sim.apps.base import App
 from cua_bench.envs.sim.geometry import Rect
-from cua_bench.envs.sim.oracle import Driver, OracleError
+from cua_bench.envs.sim.oracle import Driver, OracleError, first_of
 from cua_bench.envs.sim.widgets import (
     Button,
     Dropdown,
@@ -534,18 +534,7 @@ class StickyNotesApp(App):
 
     def _launch(self, d: Driver) -> Iterator[Action]:
         """Click the app's Dock / taskbar / launcher entry (shows hidden pads, the list)."""
-        yield from d.clear_overlays()
-        desk = self.desktop
-        icon = next((r for aid, r in desk.dock_icons() if aid == self.app_id), None)
-        if icon is not None:
-            yield d.click_at(*icon.center)
-            return
-        act = desk.activities_button() or desk.start_button()
-        if act is None:
-            raise OracleError("no way to launch the app")
-        yield d.click_at(*act.center)
-        entry = next(r for aid, r in desk.launcher.entries if aid == self.app_id)  # type: ignore[union-attr]
-        yield d.click_at(*entry.center)
+        yield from d.launch(self.app_id)
 
     def _close_dialogs(self, d: Driver) -> Iterator[Action]:
         """Cancel a dialog left open (by an earlier plan): it would cover the notes."""
@@ -568,7 +557,9 @@ class StickyNotesApp(App):
                 yield from d.focus(lst)
                 if lst.data.get("search"):
                     yield from d.set_field(lst, "list.search", "")
-                key = f"n{next(i for i, n in enumerate(self.notes) if n is note)}"
+                key = "n" + first_of(
+                    (str(i) for i, n in enumerate(self.notes) if n is note), "such note"
+                )
                 yield from d.select_row(lst, "list.notes", key, kind="double_click")
             else:
                 yield from self._launch(d)
@@ -672,7 +663,10 @@ class StickyNotesApp(App):
             if skip:
                 yield from d.focus(win)
                 yield d.click_at(
-                    *next(r for t, r in self.desktop.top_menu_titles() if t == "Color").center
+                    *first_of(
+                        (r for t, r in self.desktop.top_menu_titles() if t == "Color"),
+                        "Color menu",
+                    ).center
                 )
                 yield d.keys("escape")
             else:

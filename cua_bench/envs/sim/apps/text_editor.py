@@ -16,7 +16,7 @@ from cua_bench.envs.sim import dialogs
 from cua_bench.envs.sim import fs as paths
 from cua_bench.envs.sim.apps.base import App
 from cua_bench.envs.sim.geometry import Rect
-from cua_bench.envs.sim.oracle import Driver, OracleError
+from cua_bench.envs.sim.oracle import Driver, OracleError, first_of
 from cua_bench.envs.sim.widgets import Dropdown, Label, Menu, MenuItem, Panel, TextField, Widget
 from cua_bench.envs.sim.window import Window
 from cua_bench.schema import Action, Task
@@ -434,21 +434,39 @@ class TextEditorApp(App):
 
     # -- pieces
 
+    def _clear_dialog(self, d: Driver, win: Window) -> Iterator[Action]:
+        """Cancel a dialog left open in front of ``win`` (by an earlier plan, or by an
+        action in between such as an epsilon policy's random click on a menu item)."""
+        for _ in range(3):
+            if d.desk.dialog_of(d.live(win)) is None:
+                return
+            yield from d.focus(win)  # brings the dialog to the front
+            yield d.keys("escape")
+        raise OracleError(f"a dialog of {win.id} does not close")
+
+    def _ready(self, d: Driver) -> Iterator[Action]:
+        """The app in front with no dialog open; returns the window in front."""
+        yield from d.open_app(self.app_id)
+        top = d.desk.focused_window
+        if top is not None and top.app is self and top.modal_for is not None:
+            yield from self._clear_dialog(d, top.modal_for)
+        return d.front(self.app_id)
+
     def _front_doc(self, d: Driver, pred: Any = None) -> Iterator[Action]:
         """Focus a document window (the first matching ``pred``), launching the app."""
-        yield from d.open_app(self.app_id)
+        yield from self._ready(d)
         wins = [w for w in self.main_windows() if pred is None or pred(w.data["doc"])]
         if not wins:
             raise OracleError("no matching document window")
         yield from d.focus(wins[-1])
+        yield from self._clear_dialog(d, wins[-1])
 
     def _blank_doc(self, d: Driver) -> Iterator[Action]:
-        yield from d.open_app(self.app_id)
-        win = d.desk.focused_window
-        doc = win.data.get("doc") if win is not None and win.app is self else None
+        win = yield from self._ready(d)
+        doc = win.data.get("doc")
         if doc is None or doc["text"] or doc.get("path"):
             yield d.keys("mod", "n")
-        win = d.desk.focused_window
+        win = d.front(self.app_id)
         yield d.click(win, "editor.text")
 
     def _save_dialog(self, d: Driver, win: Window, folder: str, name: str) -> Iterator[Action]:
@@ -464,7 +482,7 @@ class TextEditorApp(App):
     def _new_and_save(self, d: Driver, text: str, folder: str, name: str) -> Iterator[Action]:
         yield from self._blank_doc(d)
         yield d.type(text)
-        win = d.desk.focused_window
+        win = d.front(self.app_id)
         yield d.keys("mod", "shift", "s")
         yield from self._save_dialog(d, win, folder, name)
 
@@ -472,16 +490,19 @@ class TextEditorApp(App):
         existing = [w for w in self.main_windows() if w.data["doc"].get("path") == path]
         if existing:
             yield from d.focus(existing[-1])
+            yield from self._clear_dialog(d, existing[-1])
             return existing[-1]
-        yield from d.open_app(self.app_id)
-        win = d.desk.focused_window
+        win = yield from self._ready(d)
         yield d.keys("mod", "o")
         dlg = d.dialog(win)
         folder = paths.parent(path)[2:]
         if dlg.data["folder"] != folder:
             yield from d.choose(dlg, "open.folder", folder)
         yield from d.select_row(dlg, "open.files", paths.name(path), kind="double_click")
-        return next(w for w in self.main_windows() if w.data["doc"].get("path") == path)
+        return first_of(
+            (w for w in self.main_windows() if w.data["doc"].get("path") == path),
+            f"window of {path}",
+        )
 
     def _edit_file(self, d: Driver, path: str, edit: Any) -> Iterator[Action]:
         win = yield from self._open(d, path)
@@ -535,7 +556,7 @@ class TextEditorApp(App):
         yield d.keys("mod", "a")
         yield d.keys("mod", "c")
         yield d.keys("mod", "n")
-        new = d.desk.focused_window
+        new = d.front(self.app_id)
         yield d.click(new, "editor.text")
         yield d.keys("mod", "v")
         yield d.keys("mod", "shift", "s")
@@ -543,21 +564,19 @@ class TextEditorApp(App):
 
     def _save_existing(self, d: Driver, folder: str, name: str) -> Iterator[Action]:
         yield from self._front_doc(d, lambda doc: doc.get("modified") and not doc.get("path"))
-        win = d.desk.focused_window
+        win = d.front(self.app_id)
         yield d.keys("mod", "s")
         yield from self._save_dialog(d, win, folder, name)
 
     def _close_discard(self, d: Driver, name: str) -> Iterator[Action]:
         yield from self._front_doc(d, lambda doc: doc["name"] == name)
-        win = d.desk.focused_window
-        close = next(r for n, r in win.chrome_buttons() if n == "close")
-        yield d.click_at(*win.to_screen(close).center)
+        win = d.front(self.app_id)
+        yield d.chrome(win, "close")
         dlg = d.dialog(win)
         yield d.click(dlg, "confirm.save" if d.mistake == "skip_commit" else "confirm.dont_save")
 
     def _menu_toggle(self, d: Driver, key: str) -> Iterator[Action]:
-        yield from d.open_app(self.app_id)
-        win = d.desk.focused_window
+        win = yield from self._ready(d)
         if d.mistake == "skip_commit":  # the near miss here: the neighbouring option
             key = "status_bar" if key == "word_wrap" else "word_wrap"
         yield from d.menu(win, *TOGGLES[(key, self.theme_name)])
@@ -565,8 +584,7 @@ class TextEditorApp(App):
     def _font(
         self, d: Driver, *, size: int | None = None, family: str | None = None
     ) -> Iterator[Action]:
-        yield from d.open_app(self.app_id)
-        win = d.desk.focused_window
+        win = yield from self._ready(d)
         yield from d.menu(win, *FONT_ITEMS[self.theme_name])
         dlg = d.dialog(win)
         if size is not None:
