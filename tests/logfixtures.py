@@ -3,9 +3,11 @@
 from __future__ import annotations
 
 import io
+from pathlib import Path
 
 from PIL import Image
 
+from cua_bench.logs import LogWriter
 from cua_bench.schema import Action, Episode, Step, Task
 
 
@@ -60,3 +62,13 @@ def episode(
         final_screenshot=png(200 + i),
     )
     return ep, steps
+
+
+def write(root: Path, n: int, close: bool = True, **kw) -> LogWriter:
+    """A log of ``n`` episodes (left open, partial shards and all, unless ``close``)."""
+    w = LogWriter(root, **kw)
+    for i in range(n):
+        w.write_episode(*episode(i))
+    if close:
+        w.close()
+    return w

@@ -29,19 +29,10 @@ from cua_bench.logs.integrity import CHECKSUM_KEY, LOG_FORMAT_KEY
 from cua_bench.logs.recovery import recover
 from cua_bench.logs.tables import create_exclusive, read_batches
 
-from logfixtures import episode
+from logfixtures import episode, write
 
 TESTS = Path(__file__).parent
 LEGACY = TESTS / "fixtures" / "legacy_log_v1"
-
-
-def write(root: Path, n: int, close: bool = True, **kw) -> LogWriter:
-    w = LogWriter(root, **kw)
-    for i in range(n):
-        w.write_episode(*episode(i))
-    if close:
-        w.close()
-    return w
 
 
 def flip(path: Path, offset: int, bit: int = 0) -> None:
@@ -82,7 +73,7 @@ from pathlib import Path
 sys.path.insert(0, {tests!r})
 from cua_bench.errors import SchemaError
 from cua_bench.logs import LogReader, LogWriter, shard_paths
-from logfixtures import episode
+from logfixtures import episode, write
 
 def snapshot(r):
     return (

@@ -26,18 +26,9 @@ from cua_bench.logs import (
 )
 from cua_bench.schema import JudgeIdentity, Label, Verdict
 
-from logfixtures import episode
+from logfixtures import episode, write
 
 JUDGE = JudgeIdentity(model="Qwen/Qwen2-VL-7B-Instruct", prompt_version="paper-v1")
-
-
-def write(root: Path, n: int, close: bool = True, **kw) -> LogWriter:
-    w = LogWriter(root, **kw)
-    for i in range(n):
-        w.write_episode(*episode(i))
-    if close:
-        w.close()
-    return w
 
 
 def test_round_trip_and_iteration(tmp_path):
@@ -198,7 +189,7 @@ WRITER_SCRIPT = """
 import sys
 sys.path.insert(0, {tests!r})
 from cua_bench.logs import LogWriter
-from logfixtures import episode
+from logfixtures import episode, write
 w = LogWriter(sys.argv[1])
 big = bytes(range(256)) * 2000  # ~0.5 MB per screenshot: writes take a while
 i = 0

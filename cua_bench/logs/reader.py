@@ -134,11 +134,16 @@ class LogReader:
             cols = ["episode_id", *cols]
         parts, batch_ids = [], []
         infos: dict[Path, ShardInfo] = {}
+        n_batches = 0
         for path in shard_paths(self.root / "steps"):
             infos[path] = info = ShardInfo()
-            for batch in read_batches(path, cols, info=info):
-                batch_ids.append(np.full(batch.num_rows, len(parts), dtype=np.int64))
-                parts.append(upgrade_table(pa.Table.from_batches([batch]), Step, file=path))
+            batches = list(read_batches(path, cols, info=info))
+            if not batches:
+                continue
+            for batch in batches:  # each write is one batch: its number orders the writes
+                batch_ids.append(np.full(batch.num_rows, n_batches, dtype=np.int64))
+                n_batches += 1
+            parts.append(upgrade_table(pa.Table.from_batches(batches), Step, file=path))
         self._note(infos)
         if not parts:
             empty = Step.arrow_schema().empty_table()
@@ -146,16 +151,15 @@ class LogReader:
         table = pa.concat_tables(parts)
         if cols:
             table = table.select(cols)
-        seq = pa.array(np.concatenate(batch_ids))
+        seq = np.concatenate(batch_ids)
         ids = self.episodes_table(["episode_id"]).column("episode_id").combine_chunks()
         pos = pc.index_in(table.column("episode_id"), value_set=ids)
         # the last batch that holds each episode wins; steps of episodes with no row are dropped
         last = np.full(len(ids), -1, dtype=np.int64)
         valid = pc.is_valid(pos).to_numpy(zero_copy_only=False)
         pos_np = pos.fill_null(0).to_numpy(zero_copy_only=False)
-        np.maximum.at(last, pos_np[valid], seq.to_numpy()[valid])
-        keep = valid & (last[pos_np] == seq.to_numpy())
-        table = table.filter(pa.array(keep))
+        np.maximum.at(last, pos_np[valid], seq[valid])
+        table = table.filter(pa.array(valid & (last[pos_np] == seq)))
         return table.select(list(columns)) if columns else table
 
     def episodes_table(self, columns: Sequence[str] | None = None) -> pa.Table:

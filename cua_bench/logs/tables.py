@@ -258,8 +258,6 @@ class ShardInfo:
 
     format: int = 0
     """Log format version (1: before checksums, read unverified)."""
-    batches: int = 0
-    """Complete batches read."""
 
 
 def read_batches(
@@ -373,7 +371,6 @@ def read_batches(
                 fail(err)
                 index += 1
                 continue
-            info.batches += 1
             index += 1
             yield batch if columns is None else _select(batch, columns)
             if only_batch is not None:
