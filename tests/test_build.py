@@ -146,3 +146,30 @@ def test_two_builds_to_one_out_at_once_never_replace_each_other(tmp_path):
     assert "already exists" in loser or "appeared while this command ran" in loser
     assert datasets.load_dataset(str(out))["calibration"].num_rows == 20
     assert not [p for p in tmp_path.iterdir() if p.name.startswith(".")]
+
+
+@pytest.mark.parametrize("signum", ["SIGINT", "SIGKILL"])
+def test_an_interrupted_build_leaves_no_output_and_a_rerun_succeeds(tmp_path, signum):
+    import signal
+    import subprocess
+    import time
+
+    from rolloutproc import cli_command
+
+    out = tmp_path / "tasks"
+    args = [*cli_command(), "build-splits", "--out", str(out)]
+    proc = subprocess.Popen(args, stderr=subprocess.PIPE, text=True)
+    deadline = time.monotonic() + 60
+    while not any(p.name.startswith(".tasks.") for p in tmp_path.iterdir()):
+        assert proc.poll() is None and time.monotonic() < deadline, proc.stderr.read()
+        time.sleep(0.02)  # the build is writing its temporary directory now
+    proc.send_signal(getattr(signal, signum))
+    code = proc.wait(timeout=60)
+    if signum == "SIGINT":
+        assert code == 130 and proc.stderr.read().strip().splitlines()[-1] == "error: interrupted"
+        assert list(tmp_path.iterdir()) == []  # its temporary directory removed too
+    else:
+        assert code == -9 and not out.exists()  # never a half-written --out
+    rerun = subprocess.run([*args, "--apps", "notes"], capture_output=True, text=True)
+    assert rerun.returncode == 0, rerun.stderr
+    assert datasets.load_dataset(str(out))["calibration"].num_rows == 60
