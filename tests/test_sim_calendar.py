@@ -12,7 +12,7 @@ import pytest
 from cua_bench.envs.sim import SimDesktopEnv
 from cua_bench.envs.sim.apps._calendar_data import parse_ics
 from cua_bench.envs.sim.apps._calendar_widgets import MonthGrid
-from cua_bench.envs.sim.apps._dates import parse_date, parse_time, time_label
+from cua_bench.envs.sim.dates import parse_date, parse_time, time_label
 from cua_bench.envs.sim.oracle import Driver
 from cua_bench.envs.sim.solve import solve_task
 from cua_bench.schema import Action

@@ -10,94 +10,21 @@ window manager would. Keys are named as in the schema ('cmd', 'ctrl', 'alt', 'sh
 from __future__ import annotations
 
 from collections.abc import Callable
-from dataclasses import dataclass, field
-from typing import TYPE_CHECKING, Any
+from typing import Any
 
+from cua_bench.envs.sim import shell
 from cua_bench.envs.sim.fs import FileSystem
 from cua_bench.envs.sim.geometry import Rect
+from cua_bench.envs.sim.keys import KEY_ALIASES, MODIFIERS, normalize_keys, shortcut_matches
+from cua_bench.envs.sim.shell import ITEM_H, Launcher, Notification, Popup
 from cua_bench.envs.sim.text import text_width
 from cua_bench.envs.sim.theme import Theme
 from cua_bench.envs.sim.widgets import Menu, MenuItem, Widget
-from cua_bench.envs.sim.window import Window
+from cua_bench.envs.sim.window import AppLike, Window
 from cua_bench.schema import Action
 
-if TYPE_CHECKING:
-    from cua_bench.envs.sim.apps.base import App
-
-ITEM_H = 24
 STEP_S = 1.0  # simulated seconds one action takes; a wait takes its own duration
 WAIT_S = 5.0  # a wait without a duration (UI-TARS's wait() sleeps about 5 s)
-KEY_ALIASES = {
-    "command": "cmd",
-    "meta": "cmd",
-    "win": "super",
-    "windows": "super",
-    "control": "ctrl",
-    "option": "alt",
-    "return": "enter",
-    "esc": "escape",
-    "del": "delete",
-    "pgup": "pageup",
-    "pgdn": "pagedown",
-    "arrowleft": "left",
-    "arrowright": "right",
-    "arrowup": "up",
-    "arrowdown": "down",
-    " ": "space",
-}
-MODIFIERS = {"cmd", "ctrl", "alt", "shift", "super", "fn"}
-
-
-@dataclass
-class Popup:
-    """An open menu: its items, screen rectangle and the window it acts for."""
-
-    items: list[MenuItem]
-    rect: Rect
-    owner: Window | None
-    id: str
-
-    def item_rects(self) -> list[tuple[MenuItem, Rect]]:
-        out, y = [], self.rect.y + 4
-        for item in self.items:
-            if item.separator_before:
-                y += 8
-            out.append((item, Rect(self.rect.x, y, self.rect.w, ITEM_H)))
-            y += ITEM_H
-        return out
-
-
-@dataclass
-class Notification:
-    """A toast (a distractor the agent may dismiss)."""
-
-    title: str
-    body: str
-    rect: Rect
-
-    @property
-    def close_rect(self) -> Rect:
-        return Rect(self.rect.right - 26, self.rect.y + 6, 20, 20)
-
-
-@dataclass
-class Launcher:
-    """Start menu (Windows) or Activities overview (GNOME): a grid of app buttons."""
-
-    rect: Rect
-    entries: list[tuple[str, Rect]] = field(default_factory=list)
-
-
-def normalize_keys(keys: list[str], theme: Theme) -> tuple[str, frozenset[str]]:
-    """(key, modifiers) with the theme's shortcut modifier written as 'mod'."""
-    names = [KEY_ALIASES.get(k.lower(), k.lower()) for k in keys if k]
-    mods = {k for k in names if k in MODIFIERS}
-    rest = [k for k in names if k not in MODIFIERS]
-    key = rest[-1] if rest else (names[-1] if names else "")
-    out = set()
-    for m in mods:
-        out.add("mod" if m == theme.modifier else m)
-    return key, frozenset(out)
 
 
 class Desktop:
@@ -108,7 +35,7 @@ class Desktop:
         self.width, self.height = size
         self.fs = fs or FileSystem()
         self.windows: list[Window] = []  # bottom to top
-        self.apps: dict[str, App] = {}
+        self.apps: dict[str, AppLike] = {}
         self.system: dict[str, Any] = {"clipboard": ""}
         self.popup: Popup | None = None
         self.launcher: Launcher | None = None
@@ -148,7 +75,7 @@ class Desktop:
         return None
 
     @property
-    def focused_app(self) -> App | None:
+    def focused_app(self) -> AppLike | None:
         win = self.focused_window
         return win.app if win else None
 
@@ -209,20 +136,9 @@ class Desktop:
             self.changed()
 
     def notify(self, title: str, body: str) -> Notification:
-        w, h = 340, 64
-        if self.theme.name == "linux":
-            rect = Rect((self.width - w) // 2, self.theme.top_height + 8, w, h)
-        elif self.theme.name == "windows":
-            rect = Rect(
-                self.width - w - 12,
-                self.height - self.theme.bottom_height - h - 12 - 72 * len(self.notifications),
-                w,
-                h,
-            )
-        else:
-            rect = Rect(
-                self.width - w - 12, self.theme.top_height + 8 + 72 * len(self.notifications), w, h
-            )
+        rect = shell.notification_rect(
+            self.theme, (self.width, self.height), len(self.notifications)
+        )
         n = Notification(title, body, rect)
         self.notifications.append(n)
         self.changed()
@@ -230,47 +146,18 @@ class Desktop:
 
     # ---------------------------------------------------------------- OS bars
 
-    def launchable(self) -> list[App]:
+    def launchable(self) -> list[AppLike]:
         return [a for a in self.apps.values() if a.launchable]
 
     def dock_icons(self) -> list[tuple[str, Rect]]:
         """(app id, screen rect) of the Dock / taskbar icons."""
-        bar = self.theme.bottom_bar
-        if not bar:
-            return []
-        apps = self.launchable()
-        size, margin = int(bar["icon"]), int(bar["margin"])
-        y = self.height - self.theme.bottom_height + (self.theme.bottom_height - size) // 2
-        if bar["kind"] == "taskbar":
-            total = (len(apps) + 1) * (size + margin)
-            x = (self.width - total) // 2 + size + margin  # the Start button comes first
-        else:
-            total = (len(apps) + 1) * (size + margin)  # plus the Trash
-            x = (self.width - total) // 2
-        out = []
-        for app in apps:
-            out.append((app.app_id, Rect(x, y, size, size)))
-            x += size + margin
-        if bar["kind"] == "dock":
-            out.append(("__trash__", Rect(x + margin, y, size, size)))
-        return out
+        return shell.dock_icons(self.theme, (self.width, self.height), self.launchable())
 
     def start_button(self) -> Rect | None:
-        bar = self.theme.bottom_bar
-        if not bar or not bar.get("start_button"):
-            return None
-        size, margin = int(bar["icon"]), int(bar["margin"])
-        total = (len(self.launchable()) + 1) * (size + margin)
-        x = (self.width - total) // 2
-        y = self.height - self.theme.bottom_height + (self.theme.bottom_height - size) // 2
-        return Rect(x, y, size, size)
+        return shell.start_button(self.theme, (self.width, self.height), len(self.launchable()))
 
     def activities_button(self) -> Rect | None:
-        return (
-            Rect(8, 0, 96, self.theme.top_height)
-            if self.theme.top_bar and self.theme.top_bar["kind"] == "gnome"
-            else None
-        )
+        return shell.activities_button(self.theme)
 
     def top_menu_titles(self) -> list[tuple[str, Rect]]:
         """macOS menu bar: (title, rect) of the app name and the focused app's menus."""
@@ -292,27 +179,7 @@ class Desktop:
         return out
 
     def open_launcher(self) -> None:
-        apps = self.launchable()
-        cols = 6
-        cell = 110
-        rows = (len(apps) + cols - 1) // cols
-        w, h = cols * cell + 40, rows * cell + 80
-        if self.theme.name == "windows":
-            rect = Rect(
-                (self.width - w) // 2, self.height - self.theme.bottom_height - h - 12, w, h
-            )
-        else:
-            rect = Rect((self.width - w) // 2, self.theme.top_height + 60, w, h)
-        entries = []
-        for i, app in enumerate(apps):
-            r, c = divmod(i, cols)
-            entries.append(
-                (
-                    app.app_id,
-                    Rect(rect.x + 20 + c * cell, rect.y + 60 + r * cell, cell - 10, cell - 10),
-                )
-            )
-        self.launcher = Launcher(rect, entries)
+        self.launcher = shell.launcher(self.theme, (self.width, self.height), self.launchable())
         self.changed()
 
     # ---------------------------------------------------------------- hit testing
@@ -726,8 +593,7 @@ class Desktop:
                     if (
                         item.shortcut
                         and item.enabled
-                        and normalize_keys(list(item.shortcut), _MOD_THEME)[0] == key
-                        and _shortcut_mods(item.shortcut) == mods
+                        and shortcut_matches(item.shortcut, key, mods)
                     ):
                         if item.action:
                             item.action()
@@ -765,16 +631,3 @@ class Desktop:
             win.app.quit()
             return "quit app"
         return f"pressed {'+'.join(sorted(mods) + [key])}"
-
-
-class _ModTheme:
-    modifier = "mod"
-
-
-_MOD_THEME: Any = _ModTheme()
-
-
-def _shortcut_mods(shortcut: tuple[str, ...]) -> frozenset[str]:
-    return frozenset(
-        KEY_ALIASES.get(k, k) for k in shortcut if KEY_ALIASES.get(k, k) in MODIFIERS | {"mod"}
-    )

@@ -7,9 +7,10 @@ object's ``view``. Dialogs keep their own field values in ``Window.data``.
 from __future__ import annotations
 
 from collections.abc import Callable
-from typing import TYPE_CHECKING, Any
+from typing import Any
 
 from cua_bench.envs.sim import fs as paths
+from cua_bench.envs.sim.desktop import Desktop
 from cua_bench.envs.sim.geometry import Rect
 from cua_bench.envs.sim.widgets import (
     Button,
@@ -22,9 +23,6 @@ from cua_bench.envs.sim.widgets import (
     Widget,
 )
 from cua_bench.envs.sim.window import Window
-
-if TYPE_CHECKING:
-    from cua_bench.envs.sim.desktop import Desktop
 
 
 def open_dialog(

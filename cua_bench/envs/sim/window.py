@@ -6,17 +6,46 @@ window can move without being rebuilt; the desktop converts screen points on dis
 
 from __future__ import annotations
 
-from typing import TYPE_CHECKING, Any
+from typing import Any, Protocol
 
 from cua_bench.envs.sim.geometry import Rect
+from cua_bench.envs.sim.text import text_width
 from cua_bench.envs.sim.theme import Theme
-from cua_bench.envs.sim.widgets import Menu, Widget
-
-if TYPE_CHECKING:
-    from cua_bench.envs.sim.apps.base import App
-    from cua_bench.envs.sim.desktop import Desktop
+from cua_bench.envs.sim.widgets import Menu, MenuItem, Widget
 
 MENU_ROW = 26
+
+
+class AppLike(Protocol):
+    """What windows and the desktop ask of an app (``apps.base.App`` is the one kind).
+
+    Windows and the desktop are written against this, not against the app class, so
+    they sit below the apps and nothing here imports them."""
+
+    app_id: str
+    name: str
+    launchable: bool
+    icon_color: tuple[int, int, int]
+    icon_glyph: str
+
+    def build(self, win: Window) -> Widget: ...
+    def menus(self, win: Window) -> list[Menu]: ...
+    def app_menu_items(self, win: Window) -> list[MenuItem]: ...
+    def activate(self) -> None: ...
+    def request_close(self, win: Window) -> None: ...
+    def dialog_cancel(self, win: Window) -> None: ...
+    def drop_on_trash(self, win: Window, payload: Any) -> None: ...
+    def quit(self) -> None: ...
+    def touch(self) -> None: ...
+    def sync(self) -> None: ...
+    def advance(self, seconds: float) -> None: ...
+
+
+class Screen(Protocol):
+    """What a window uses of the desktop it is on (widgets reach more of it through
+    :class:`~cua_bench.envs.sim.widgets.Host`'s ``desktop``)."""
+
+    theme: Theme
 
 
 class Window:
@@ -24,8 +53,8 @@ class Window:
 
     def __init__(
         self,
-        desktop: Desktop,
-        app: App,
+        desktop: Screen,
+        app: AppLike,
         id: str,
         title: str,
         rect: Rect,
@@ -112,8 +141,6 @@ class Window:
         row = self.menu_row()
         if row is None:
             return []
-        from cua_bench.envs.sim.text import text_width
-
         out, x = [], 6
         for menu in self.menus():
             w = text_width(menu.title, self.theme.font_size) + 16

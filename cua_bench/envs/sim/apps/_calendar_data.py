@@ -7,7 +7,7 @@ import datetime as dt
 import re
 from typing import Any
 
-from cua_bench.envs.sim.apps._dates import from_iso
+from cua_bench.envs.sim.dates import from_iso
 
 DEFAULT_CALENDAR = {"macos": "Home", "windows": "Calendar", "linux": "Personal"}
 PALETTE = {

@@ -11,7 +11,7 @@ from typing import Any
 
 from cua_bench.envs.sim.apps._calendar_data import ALERTS, MAC_MENUS, REPEAT_LABELS, REPEATS
 from cua_bench.envs.sim.apps._calendar_widgets import MonthGrid
-from cua_bench.envs.sim.apps._dates import TODAY, field_text, from_iso
+from cua_bench.envs.sim.dates import TODAY, field_text, from_iso
 from cua_bench.envs.sim.geometry import Rect
 from cua_bench.envs.sim.oracle import Driver, OracleError
 from cua_bench.envs.sim.window import Window

@@ -9,7 +9,7 @@ import datetime as dt
 from collections.abc import Callable, Iterator
 from typing import Any
 
-from cua_bench.envs.sim.apps._dates import field_text
+from cua_bench.envs.sim.dates import field_text
 from cua_bench.envs.sim.apps._reminders_data import FLAG_WORDS, NO_DATE, PICK_DATE
 from cua_bench.envs.sim.apps._reminders_widgets import ItemRows
 from cua_bench.envs.sim.geometry import Rect

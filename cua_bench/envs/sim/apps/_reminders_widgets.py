@@ -8,7 +8,7 @@ from typing import TYPE_CHECKING, Any
 
 from PIL import Image, ImageDraw
 
-from cua_bench.envs.sim.apps._ctrlclick import control_click_menu
+from cua_bench.envs.sim.widgets.context import control_click_menu
 from cua_bench.envs.sim.geometry import Rect
 from cua_bench.envs.sim.paint import rounded
 from cua_bench.envs.sim.text import draw_text, fit_text, text_width

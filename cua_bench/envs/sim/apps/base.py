@@ -3,24 +3,27 @@
 An app owns one namespace of the checker state (``text_editor.*``): ``state`` is a
 plain dict that checkers read and setups write, exactly as the app's catalog file
 documents it. Windows are built from that state on every change (``build``); the
-``oracle`` yields the actions that solve a task through the GUI, looking at the live
-desktop before each one (BrowserGym calls this ``cheat``).
+app's :class:`AppOracle` yields the actions that solve a task through the GUI, looking
+at the live desktop before each one (BrowserGym calls this ``cheat``).
+
+Each app is a package (``apps/mail/``): ``app.py`` (the :class:`App`: state and what
+the UI does to it), ``views.py`` (widgets built from state), ``oracle.py`` (the
+:class:`AppOracle`) and ``data.py`` (seeded content). The registry in
+``apps/__init__`` binds each package's app to its oracle.
 """
 
 from __future__ import annotations
 
 import random
 from collections.abc import Iterator
-from typing import TYPE_CHECKING, Any
+from typing import Any, ClassVar, Generic, TypeVar
 
+from cua_bench.envs.sim.desktop import Desktop
 from cua_bench.envs.sim.geometry import Rect
+from cua_bench.envs.sim.oracle import Driver, OracleError
 from cua_bench.envs.sim.widgets import Menu, MenuItem, Widget
 from cua_bench.envs.sim.window import Window
 from cua_bench.schema import Action, Task
-
-if TYPE_CHECKING:
-    from cua_bench.envs.sim.desktop import Desktop
-    from cua_bench.envs.sim.oracle import Driver
 
 
 class App:
@@ -146,14 +149,66 @@ class App:
 
     # ---------------------------------------------------------------- oracle
 
-    near_misses: tuple[str, ...] = ("skip_commit",)
-    """Mistakes this app's oracle can make on purpose when ``Driver.mistake`` names one:
+    oracle_class: ClassVar[type[AppOracle[Any]] | None] = None
+    """The app's oracle, bound by the registry (``apps/__init__``) from its package."""
+
+    @property
+    def near_misses(self) -> tuple[str, ...]:
+        """The mistakes this app's oracle can make on purpose (``AppOracle.near_misses``)."""
+        return self.oracle_class.near_misses if self.oracle_class else ()
+
+    def oracle(self, task: Task, d: Driver) -> Iterator[Action]:
+        """Yield the actions that solve ``task`` through the GUI, ending with
+        ``d.finish()``; honour ``d.mistake`` (see ``near_misses``)."""
+        if self.oracle_class is None:
+            raise OracleError(f"{self.app_id} has no oracle")
+        return self.oracle_class(self, task, d).run()
+
+
+AppT = TypeVar("AppT", bound=App)
+
+
+class AppOracle(Generic[AppT]):
+    """How a person solves each template of one app through its public UI.
+
+    One generator method per template, ``solve_<template_id>(p)`` with ``p`` the task's
+    slot values; :meth:`run` picks it and ends the episode with ``d.finish()``. Solvers
+    read the app (``self.app``) and the live screen (``self.d``, a
+    :class:`~cua_bench.envs.sim.oracle.Driver`) before every action they yield, and
+    honour the near miss the Driver names (:attr:`skip_commit`, :attr:`wrong_place`).
+    """
+
+    near_misses: ClassVar[tuple[str, ...]] = ("skip_commit",)
+    """Mistakes this oracle can make on purpose when ``Driver.mistake`` names one:
     'skip_commit' leaves out the final confirming step (Save, OK, Send, Done);
     'wrong_place' puts the right value in the wrong place (another field, pane, folder
     or list). A wrong value needs no support here: the near-miss policy changes a slot
     value before calling the oracle."""
 
-    def oracle(self, task: Task, d: Driver) -> Iterator[Action]:
-        """Yield the actions that solve ``task`` through the GUI, ending with
-        ``d.finish()``; honour ``d.mistake`` (see ``near_misses``)."""
-        raise NotImplementedError(f"{self.app_id} has no oracle for {task.template_id}")
+    def __init__(self, app: AppT, task: Task, d: Driver) -> None:
+        self.app = app
+        self.task = task
+        self.d = d
+
+    @property
+    def skip_commit(self) -> bool:
+        """The near miss that leaves out the final confirming step."""
+        return self.d.mistake == "skip_commit"
+
+    @property
+    def wrong_place(self) -> bool:
+        """The near miss that puts the right value in the wrong place."""
+        return self.d.mistake == "wrong_place"
+
+    @classmethod
+    def templates(cls) -> list[str]:
+        """The template ids this oracle solves."""
+        return sorted(n[len("solve_") :] for n in dir(cls) if n.startswith("solve_"))
+
+    def run(self) -> Iterator[Action]:
+        tid = self.task.template_id
+        solve = getattr(self, f"solve_{tid}", None)
+        if solve is None:
+            raise OracleError(f"{self.app.app_id} has no oracle for template {tid!r}")
+        yield from solve(self.task.params)
+        yield self.d.finish()

@@ -45,8 +45,8 @@ from cua_bench.envs.sim.apps._calendar_data import (
 )
 from cua_bench.envs.sim.apps._calendar_oracle import CalendarOracle
 from cua_bench.envs.sim.apps._calendar_widgets import ColorDots, MonthGrid
-from cua_bench.envs.sim.apps._ctrlclick import ContextListView
-from cua_bench.envs.sim.apps._dates import (
+from cua_bench.envs.sim.widgets.context import ContextListView
+from cua_bench.envs.sim.dates import (
     MONTHS,
     TODAY,
     add_months,

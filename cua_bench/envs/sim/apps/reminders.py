@@ -24,8 +24,8 @@ from collections.abc import Callable
 from typing import Any
 
 from cua_bench.envs.sim import dialogs
-from cua_bench.envs.sim.apps._ctrlclick import ContextListView
-from cua_bench.envs.sim.apps._dates import (
+from cua_bench.envs.sim.widgets.context import ContextListView
+from cua_bench.envs.sim.dates import (
     TODAY,
     field_text,
     from_iso,

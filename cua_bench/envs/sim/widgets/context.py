@@ -6,16 +6,12 @@ Calendar and Reminders phrasings say "Control-click"; an agent may hold Control
 
 from __future__ import annotations
 
-from typing import TYPE_CHECKING
-
 from cua_bench.envs.sim.geometry import Rect
-from cua_bench.envs.sim.widgets import ListView, Widget
-
-if TYPE_CHECKING:
-    from cua_bench.envs.sim.window import Window
+from cua_bench.envs.sim.widgets.base import Host, Widget
+from cua_bench.envs.sim.widgets.lists import ListView
 
 
-def control_click_menu(widget: Widget, x: float, y: float, win: Window) -> bool:
+def control_click_menu(widget: Widget, x: float, y: float, win: Host) -> bool:
     """Open ``widget``'s context menu at (x, y) (window-local) if this is a Control-click."""
     desk = win.desktop
     if desk.theme.name != "macos" or "ctrl" not in desk.held:
@@ -31,5 +27,5 @@ def control_click_menu(widget: Widget, x: float, y: float, win: Window) -> bool:
 class ContextListView(ListView):
     """A list whose rows also answer Control-click with their context menu."""
 
-    def on_click(self, x: float, y: float, win: Window) -> bool:
+    def on_click(self, x: float, y: float, win: Host) -> bool:
         return control_click_menu(self, x, y, win) or super().on_click(x, y, win)
