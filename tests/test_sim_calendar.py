@@ -10,8 +10,7 @@ import hashlib
 import pytest
 
 from cua_bench.envs.sim import SimDesktopEnv
-from cua_bench.envs.sim.apps._calendar_data import parse_ics
-from cua_bench.envs.sim.apps._calendar_widgets import MonthGrid
+from cua_bench.envs.sim.apps.calendar import CalendarOracle, MonthGrid, parse_ics
 from cua_bench.envs.sim.dates import parse_date, parse_time, time_label
 from cua_bench.envs.sim.oracle import Driver
 from cua_bench.envs.sim.solve import solve_task
@@ -43,6 +42,11 @@ def session(tasks, template, os_name, *, seed=0, distractors=False):
     return env, desk, app, d
 
 
+def oracle(env, d):
+    """The calendar's oracle on this episode, for its pieces (moves and points)."""
+    return CalendarOracle(env.desktop.apps["calendar"], env.task, d)
+
+
 def play(desk, actions):
     """Dispatch a generator's actions; returns the generator's return value."""
     while True:
@@ -71,7 +75,7 @@ def test_cancelled_editor_changes_nothing(tasks):
     env, desk, app, d = session(tasks, "change_location", "windows")
     before = [dict(e) for e in app.events]
     ev = app.events[0]
-    win, dlg = play(desk, app._open_editor(d, ev))
+    win, dlg = play(desk, oracle(env, d)._open_editor(ev))
     play(desk, d.set_field(dlg, "event.location", "Somewhere else"))
     desk.dispatch(d.click(dlg, "event.cancel"))
     assert app.events == before and env.check()[0] is False
@@ -116,21 +120,21 @@ def test_macos_keyboard_menus_and_context_menu(tasks):
     win = d.window("calendar")
     ev = app.events[0]
     day = dt.date.fromisoformat(ev["date"])
-    play(desk, app._goto(d, win, day))
-    point = app._chip_point(d, win, ev, day)
+    play(desk, oracle(env, d)._goto(win, day))
+    point = oracle(env, d)._chip_point(win, ev, day)
     desk.dispatch(d.click_at(*point))
     desk.dispatch(d.keys("mod", "d"))  # Edit > Duplicate
     assert sum(e["title"] == ev["title"] for e in app.events) == 2
     desk.dispatch(d.keys("delete"))  # the duplicate is selected; Delete removes it
     assert sum(e["title"] == ev["title"] for e in app.events) == 1
     desk.dispatch(Action(kind="key_down", keys=["ctrl"]))  # Control-click opens the same menu
-    desk.dispatch(d.click_at(*app._chip_point(d, win, ev, day)))
+    desk.dispatch(d.click_at(*oracle(env, d)._chip_point(win, ev, day)))
     desk.dispatch(Action(kind="key_up", keys=["ctrl"]))
     labels = [i.label for i, _ in desk.popup.item_rects()]
     assert labels[:4] == ["Get Info", "Copy", "Duplicate", "Delete"]
     task_cal = pick(tasks, "move_event_to_calendar", "macos").params["cal"]
     assert task_cal in labels
-    play(desk, app._popup_choose(d, f"calendar:{task_cal}"))
+    play(desk, oracle(env, d)._popup_choose(f"calendar:{task_cal}"))
     assert ev["calendar"] == task_cal and env.check()[0] is True
 
 
@@ -161,7 +165,7 @@ def test_windows_add_calendar_upload_from_file(tasks):
     play(desk, d.select_row(dlg, "addcal.nav", "Upload from file"))
     assert not dlg.widget("addcal.import").enabled  # nothing chosen yet
     desk.dispatch(d.click(dlg, "addcal.browse"))
-    play(desk, app._open_file(d, d.dialog(dlg), "Desktop", "extra.ics"))
+    play(desk, oracle(env, d)._open_file(d.dialog(dlg), "Desktop", "extra.ics"))
     desk.dispatch(d.click(dlg, "addcal.import"))
     ev = find(app, "Jazz in the Park")
     assert (ev["date"], ev["start"], ev["end"], ev["calendar"]) == (
@@ -196,8 +200,8 @@ def test_gnome_popover_edit_delete_and_manage_calendars(tasks):
     ev = find(app, params["title"])
     day = dt.date.fromisoformat(ev["date"])
     win = d.window("calendar")
-    play(desk, app._goto(d, win, day))
-    desk.dispatch(d.click_at(*app._chip_point(d, win, ev, day)))
+    play(desk, oracle(env, d)._goto(win, day))
+    desk.dispatch(d.click_at(*oracle(env, d)._chip_point(win, ev, day)))
     pop = d.dialog(win)
     assert pop.widget("popover.title").text == params["title"]
     desk.dispatch(d.click(pop, "popover.edit"))
@@ -222,17 +226,17 @@ def test_drag_moves_an_event_and_repeats_show_every_week(tasks):
     assert ev["repeat"] == "weekly"
     first = dt.date.fromisoformat(ev["date"])
     win = d.window("calendar")
-    play(desk, app._goto(d, win, first))
+    play(desk, oracle(env, d)._goto(win, first))
     grid = win.widget("cal.grid")
     shown = [day for day in grid.days if grid.chip_rect(ev, day) is not None]
     assert shown and all((day - first).days % 7 == 0 and day >= first for day in shown)
-    start = app._chip_point(d, win, ev, first)
+    start = oracle(env, d)._chip_point(win, ev, first)
     target = next(
         day
         for day in grid.days
         if day.month == first.month and day != first and not grid.chips(day)[0]
     )
-    end = app._day_point(d, win, target)
+    end = oracle(env, d)._day_point(win, target)
     desk.dispatch(Action(kind="drag", x=start[0], y=start[1], end_x=end[0], end_y=end[1]))
     assert ev["date"] == target.isoformat()
 
@@ -240,7 +244,10 @@ def test_drag_moves_an_event_and_repeats_show_every_week(tasks):
 def test_copy_and_paste_onto_another_day(tasks):
     env, desk, app, d = session(tasks, "duplicate_event", "windows")
     params = pick(tasks, "duplicate_event", "windows").params
-    play(desk, app._o_duplicate(d, params["title"], params["date"]["iso"], dt.date(2027, 9, 1)))
+    play(
+        desk,
+        oracle(env, d)._o_duplicate(params["title"], params["date"]["iso"], dt.date(2027, 9, 1)),
+    )
     copies = [e for e in app.events if e["title"] == params["title"]]
     assert sorted(e["date"] for e in copies) == sorted([params["date"]["iso"], "2027-09-01"])
     assert len({(e["start"], e["end"]) for e in copies}) == 1
@@ -300,5 +307,5 @@ def test_a_full_day_shows_four_chips_and_the_rest_behind_more(tasks, os_name):
         "12:00 PM Slot 12",
         "1:00 PM Slot 13",
     ]
-    play(desk, app._popup_choose(d, "1:00 PM Slot 13"))
+    play(desk, oracle(env, d)._popup_choose("1:00 PM Slot 13"))
     assert win.data["selected"]["title"] == "Slot 13" and d.dialog(win) is not None

@@ -9,6 +9,7 @@ import pytest
 
 from cua_bench.checkers import evaluate
 from cua_bench.envs.sim import SimDesktopEnv
+from cua_bench.envs.sim.apps.clock import ClockOracle
 from cua_bench.envs.sim.oracle import Driver
 from cua_bench.envs.sim.solve import solve_task
 from cua_bench.schema import Action
@@ -31,6 +32,11 @@ def open_clock(tasks, look: str, template: str = "one_time_alarm"):
     return env, app, app.main_windows()[-1], Driver(env.desktop)
 
 
+def oracle(env, d) -> ClockOracle:
+    """The clock's oracle on this episode, for its pieces (pages, alarms, timers)."""
+    return ClockOracle(env.desktop.apps["clock"], env.task, d)
+
+
 def run(env, actions) -> None:
     for action in actions:
         env.step(action)
@@ -38,7 +44,7 @@ def run(env, actions) -> None:
 
 def go_to(env, app, win, d, tab: str) -> None:
     """Switch the window to ``tab`` the way the oracle does (tabs or navigation list)."""
-    run(env, app._front(d, tab))
+    run(env, oracle(env, d)._front(tab))
 
 
 def test_time_passes_only_through_actions(tasks):
@@ -62,7 +68,7 @@ def test_time_passes_only_through_actions(tasks):
 
 def test_timers_count_down_and_ring(tasks):
     env, app, win, d = open_clock(tasks, "windows", "quick_timer")
-    run(env, app._new_timer(d, 1, "Tea"))  # Windows adds it, then Start on its card
+    run(env, oracle(env, d)._new_timer(1, "Tea"))  # Windows adds it, then Start on its card
     timer = app.timers[-1]
     assert timer["running"] and timer["duration_s"] == 60
     env.step(Action(kind="wait", duration_s=30))
@@ -123,8 +129,8 @@ def test_near_misses_hand_made(tasks):
     env.reset(seed=1, options={"task": task})
     app, d = env.desktop.apps["clock"], Driver(env.desktop)
     win = app.main_windows()[-1]
-    run(env, app._front(d, "alarms"))
-    i = app._alarm_index(task.params["alarm"]["h24"], task.params["alarm"]["label"])
+    run(env, oracle(env, d)._front("alarms"))
+    i = oracle(env, d)._alarm_index(task.params["alarm"]["h24"], task.params["alarm"]["label"])
     env.step(d.click(win, f"alarm.{i}.delete"))  # deleted, not switched off
     assert env.check()[0] is False
 
@@ -132,8 +138,8 @@ def test_near_misses_hand_made(tasks):
     env.reset(seed=1, options={"task": task})
     app, d = env.desktop.apps["clock"], Driver(env.desktop)
     win = app.main_windows()[-1]
-    run(env, app._front(d, "alarms"))
-    i = app._alarm_index(task.params["alarm"]["h24"], task.params["alarm"]["label"])
+    run(env, oracle(env, d)._front("alarms"))
+    i = oracle(env, d)._alarm_index(task.params["alarm"]["h24"], task.params["alarm"]["label"])
     env.step(d.click(win, f"alarm.{i}.title"))
     env.step(Action(kind="type", text=task.params["new"]["text"]))
     dlg = d.dialog(win)

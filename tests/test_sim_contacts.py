@@ -9,7 +9,7 @@ from collections.abc import Iterator
 import pytest
 
 from cua_bench.envs.sim import SimDesktopEnv
-from cua_bench.envs.sim.apps.contacts import ContactsApp, parse_date
+from cua_bench.envs.sim.apps.contacts import ContactsApp, ContactsOracle, parse_date
 from cua_bench.envs.sim.oracle import Driver
 from cua_bench.envs.sim.solve import solve_task
 from cua_bench.schema import Action
@@ -51,7 +51,7 @@ def main_window(env: SimDesktopEnv, d: Driver, app: ContactsApp):
     return win
 
 
-@pytest.mark.parametrize("mistake", ContactsApp.near_misses)
+@pytest.mark.parametrize("mistake", ContactsOracle.near_misses)
 def test_every_near_miss_fails_the_checker(tasks, mistake):
     passed = []
     seen = set()

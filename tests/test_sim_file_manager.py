@@ -10,7 +10,7 @@ from collections.abc import Iterator
 import pytest
 
 from cua_bench.envs.sim import SimDesktopEnv
-from cua_bench.envs.sim.apps.file_manager import FileManagerApp
+from cua_bench.envs.sim.apps.file_manager import FileManagerApp, FileManagerOracle
 from cua_bench.envs.sim.oracle import Driver
 from cua_bench.envs.sim.solve import solve_task
 from cua_bench.schema import Action
@@ -53,16 +53,16 @@ def pick(env: SimDesktopEnv, label: str) -> None:
 
 
 def goto(env, d, app, win, place: str) -> None:
-    play(env, app._o_goto(d, win, place))
+    play(env, FileManagerOracle(app, env.task, d).goto(win, place))
     assert app.state["current_folder"] == place
 
 
-@pytest.mark.parametrize("mistake", FileManagerApp.near_misses)
+@pytest.mark.parametrize("mistake", FileManagerOracle.near_misses)
 def test_every_near_miss_fails_the_checker(tasks, mistake):
     """Each template once per mistake, on a look that rotates with the template."""
     templates = list(dict.fromkeys(t.template_id for t in tasks))
     looks = ("macos", "windows", "linux")
-    shift = FileManagerApp.near_misses.index(mistake)
+    shift = FileManagerOracle.near_misses.index(mistake)
     passed = []
     for i, template in enumerate(templates):
         task = first(tasks, template, looks[(i + shift) % 3])
@@ -198,7 +198,7 @@ def test_files_header_bar_new_folder_dialog_star_and_bookmark(tasks):
     env, d, app, win = start(tasks, "add_sidebar_favorite", "linux")
     folder = f"~/Documents/{env.task.params['folder']}"
     goto(env, d, app, win, "~/Documents")
-    spot = app._o_empty_spot(d, win)
+    spot = FileManagerOracle(app, env.task, d).empty_spot(win)
     env.step(Action(kind="right_click", x=float(spot[0]), y=float(spot[1])))
     pick(env, "New Folder…")
     dlg = d.dialog(win)
@@ -224,7 +224,7 @@ def test_drag_to_a_folder_and_to_the_dock_trash(tasks):
     goto(env, d, app, win, "~/Downloads")
     app.fs.mkdir("~/Downloads/Inbox")
     app.touch()
-    play(env, app._o_drag(d, win, src, "fm.files", "~/Downloads/Inbox"))
+    play(env, FileManagerOracle(app, env.task, d).drag(win, src, "fm.files", "~/Downloads/Inbox"))
     assert app.fs.exists("~/Downloads/Inbox/" + env.task.params["file"])
     goto(env, d, app, win, "~/Downloads/Inbox")
     moved = "~/Downloads/Inbox/" + env.task.params["file"]
@@ -257,7 +257,7 @@ def test_search_finds_a_buried_file_and_default_app_dialogs(tasks):
     assert env.check()[0] is False
     env.step(d.click(props, "fm.props.cancel"))
     assert env.check()[0] is False
-    play(env, app._o_default_app(d, sample, env.task.params["d"]["id"]))
+    play(env, FileManagerOracle(app, env.task, d).solve_default_app_for_type(env.task.params))
     assert env.check()[0] is True
 
 

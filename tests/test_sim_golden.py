@@ -7,6 +7,7 @@ from __future__ import annotations
 import pytest
 
 from cua_bench.envs.sim import SUPPORTED_APPS
+
 from simgolden import GOLDEN_FORMAT, app_record, load
 
 
@@ -36,7 +37,9 @@ def test_oracle_frames_match_golden(app, golden):
         if len(w["frames"]) != len(g["frames"]):
             changed.append(f"{key}: {len(w['frames'])} frames -> {len(g['frames'])}")
             continue
-        first = next(i for i, (a, b) in enumerate(zip(w["frames"], g["frames"])) if a != b)
+        first = next(
+            i for i, (a, b) in enumerate(zip(w["frames"], g["frames"], strict=True)) if a != b
+        )
         changed.append(f"{key}: frame {first} of {len(w['frames'])} differs")
     assert not changed, f"{len(changed)} of {len(want)} episodes changed:\n" + "\n".join(
         changed[:15]

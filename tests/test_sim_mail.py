@@ -11,7 +11,7 @@ import pytest
 
 from cua_bench.checkers import evaluate
 from cua_bench.envs.sim import SimDesktopEnv
-from cua_bench.envs.sim.apps._mail_data import DISTRACTOR_FOLDERS, DISTRACTOR_MESSAGES
+from cua_bench.envs.sim.apps.mail import DISTRACTOR_FOLDERS, DISTRACTOR_MESSAGES, MailOracle
 from cua_bench.envs.sim.oracle import Driver
 from cua_bench.envs.sim.solve import solve_task
 from cua_bench.schema import Action
@@ -37,9 +37,14 @@ def fresh(tasks, look, template, seed=0, distractors=True):
     desk = env.desktop
     d = Driver(desk)
     app = desk.apps["mail"]
-    for action in app._viewer(d):
+    for action in oracle(env, d)._viewer():
         env.step(action)
     return env, desk, app, app.viewer(), d, task
+
+
+def oracle(env, d):
+    """The mail oracle of the env's task, to run its pieces one at a time."""
+    return MailOracle(env.desktop.apps["mail"], env.task, d)
 
 
 def run(env, actions):
@@ -66,12 +71,12 @@ def test_every_template_has_both_near_misses_and_each_fails(mail_tasks):
 
 def test_unsent_reply_and_reply_to_sender_only_are_rejected(mail_tasks):
     env, desk, app, win, d, task = fresh(mail_tasks, "macos", "reply_all")
-    index = app._find(task.params["subject"], task.params["sender"]["email"])
-    run(env, app._select(d, win, index))
+    index = oracle(env, d)._find(task.params["subject"], task.params["sender"]["email"])
+    run(env, oracle(env, d)._select(win, index))
     env.step(d.keys("mod", "r"))  # Reply, not Reply All
     cw = desk.focused_window
     assert cw.data["kind"] == "compose" and task.params["other"]["email"] not in cw.data["c"]["to"]
-    run(env, app._type_body(d, cw, task.params["reply"]))
+    run(env, oracle(env, d)._type_body(cw, task.params["reply"]))
     assert env.check()[0] is False  # not sent yet
     env.step(d.click(cw, "compose.send"))
     assert desk.apps["mail"].sent[-1]["to"] == [task.params["sender"]["email"]]
@@ -127,7 +132,7 @@ def test_rule_needs_ok_and_apply_rules_moves_existing_mail(mail_tasks):
             "folder": "Inbox",
         }
     )
-    run(env, app._open_settings(d, win, "rules"))
+    run(env, oracle(env, d)._open_settings(win, "rules"))
     dlg = d.dialog(win)
     env.step(d.click(dlg, "rules.add"))
     form = d.dialog(dlg)
@@ -149,8 +154,8 @@ def test_rule_needs_ok_and_apply_rules_moves_existing_mail(mail_tasks):
 @pytest.mark.parametrize("look", LOOKS)
 def test_reply_and_forward_shortcuts(mail_tasks, look):
     env, desk, app, win, d, task = fresh(mail_tasks, look, "forward")
-    index = app._find(task.params["subject"], task.params["sender"]["email"])
-    run(env, app._select(d, win, index))
+    index = oracle(env, d)._find(task.params["subject"], task.params["sender"]["email"])
+    run(env, oracle(env, d)._select(win, index))
     env.step(d.keys("mod", "r"))
     cw = desk.focused_window
     c = cw.data["c"]
@@ -174,20 +179,20 @@ def test_reply_and_forward_shortcuts(mail_tasks, look):
 @pytest.mark.parametrize("look", LOOKS)
 def test_drag_a_message_onto_a_folder(mail_tasks, look):
     env, desk, app, win, d, task = fresh(mail_tasks, look, "move_to_folder")
-    index = app._find(task.params["subject"], task.params["person"]["email"])
+    index = oracle(env, d)._find(task.params["subject"], task.params["person"]["email"])
     key = f"inbox:{index}"
-    run(env, app._drag_to_folder(d, win, key, "Inbox"))  # dropped where it already is
+    run(env, oracle(env, d)._drag_to_folder(win, key, "Inbox"))  # dropped where it already is
     assert app.inbox[index]["folder"] == "Inbox"
-    run(env, app._drag_to_folder(d, win, key, app.trash_name))
+    run(env, oracle(env, d)._drag_to_folder(win, key, app.trash_name))
     assert app.inbox[index]["folder"] == app.trash_name and env.check()[0] is False
-    run(env, app._select(d, win, index))
-    run(env, app._drag_to_folder(d, win, key, task.params["folder"]))
+    run(env, oracle(env, d)._select(win, index))
+    run(env, oracle(env, d)._drag_to_folder(win, key, task.params["folder"]))
     assert env.check()[0] is True
 
 
 def test_drag_onto_the_dock_trash_deletes(mail_tasks):
     env, desk, app, win, d, task = fresh(mail_tasks, "macos", "delete_message")
-    index = app._find(task.params["subject"], task.params["person"]["email"])
+    index = oracle(env, d)._find(task.params["subject"], task.params["person"]["email"])
     run(env, d.show_row(win, "mail.messages", f"inbox:{index}"))
     row = win.widget("mail.messages").row_rect(f"inbox:{index}", win)
     x, y = d.visible_point(win, row, "mail.messages")
@@ -212,8 +217,11 @@ def test_closing_a_message_asks_to_save_a_draft(mail_tasks, look):
     drafts = len(app.drafts)
 
     def write_and_close():
-        cw = steps(env, app._new_compose(d, win))
-        steps(env, app._fill(d, cw, to=p["person"]["email"], subject=p["subject"], body=p["note"]))
+        cw = steps(env, oracle(env, d)._new_compose(win))
+        steps(
+            env,
+            oracle(env, d)._fill(cw, to=p["person"]["email"], subject=p["subject"], body=p["note"]),
+        )
         return cw
 
     def close(cw, answer):
@@ -231,7 +239,7 @@ def test_closing_a_message_asks_to_save_a_draft(mail_tasks, look):
     assert cw.closed and len(app.drafts) == drafts + 1 and env.check()[0] is True
     # Opening the draft and sending it moves it from Drafts to Sent.
     steps(env, d.focus(win))
-    steps(env, app._folder(d, win, "__drafts__"))
+    steps(env, oracle(env, d)._folder(win, "__drafts__"))
     steps(env, d.select_row(win, "mail.messages", f"drafts:{drafts}", kind="double_click"))
     cw = desk.focused_window
     assert cw.data["c"]["subject"] == p["subject"]
@@ -243,7 +251,7 @@ def test_closing_a_message_asks_to_save_a_draft(mail_tasks, look):
 def test_send_refuses_a_bad_address(mail_tasks):
     env, desk, app, win, d, _ = fresh(mail_tasks, "windows", "compose_send")
     sent = len(app.sent)
-    cw = steps(env, app._new_compose(d, win))
+    cw = steps(env, oracle(env, d)._new_compose(win))
     run(env, d.set_field(cw, "compose.to", "maria.lopez"))
     env.step(d.click(cw, "compose.send"))
     assert len(app.sent) == sent and desk.dialog_of(cw) is not None
@@ -255,9 +263,9 @@ def test_send_refuses_a_bad_address(mail_tasks):
 
 def test_viewing_marks_read_and_thunderbird_keys(mail_tasks):
     env, desk, app, win, d, task = fresh(mail_tasks, "linux", "reply")
-    index = app._find(task.params["subject"], task.params["person"]["email"])
+    index = oracle(env, d)._find(task.params["subject"], task.params["person"]["email"])
     assert app.inbox[index]["read"] is False
-    run(env, app._select(d, win, index))
+    run(env, oracle(env, d)._select(win, index))
     assert app.inbox[index]["read"] is True
     env.step(d.keys("m"))
     assert app.inbox[index]["read"] is False
@@ -270,7 +278,7 @@ def test_viewing_marks_read_and_thunderbird_keys(mail_tasks):
 def test_mark_folder_read_by_opening_one_message_is_not_enough(mail_tasks):
     env, desk, app, win, d, task = fresh(mail_tasks, "windows", "mark_folder_read")
     folder = task.params["folder"]
-    run(env, app._folder(d, win, folder))
+    run(env, oracle(env, d)._folder(win, folder))
     key = app.visible_messages(win)[0][0]
     run(env, d.select_row(win, "mail.messages", key))
     assert env.check()[0] is False

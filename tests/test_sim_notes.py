@@ -9,7 +9,7 @@ from collections.abc import Iterator
 import pytest
 
 from cua_bench.envs.sim import SimDesktopEnv
-from cua_bench.envs.sim.apps.notes import NotesApp
+from cua_bench.envs.sim.apps.notes import NotesApp, NotesOracle
 from cua_bench.envs.sim.oracle import Driver
 from cua_bench.envs.sim.solve import solve_task
 from cua_bench.schema import Action
@@ -41,7 +41,7 @@ def start(tasks, template: str, os: str, seed: int = 0):
     return env, d, app, win
 
 
-@pytest.mark.parametrize("mistake", NotesApp.near_misses)
+@pytest.mark.parametrize("mistake", NotesOracle.near_misses)
 def test_every_near_miss_fails_the_checker(tasks, mistake):
     passed = []
     seen = set()

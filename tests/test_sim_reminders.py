@@ -9,7 +9,7 @@ import hashlib
 import pytest
 
 from cua_bench.envs.sim import SimDesktopEnv
-from cua_bench.envs.sim.apps._reminders_widgets import ItemRows
+from cua_bench.envs.sim.apps.reminders import ItemRows, RemindersOracle
 from cua_bench.envs.sim.oracle import Driver
 from cua_bench.envs.sim.solve import solve_task
 from cua_bench.schema import Action
@@ -39,6 +39,11 @@ def play(desk, actions):
             desk.dispatch(next(actions))
         except StopIteration as stop:
             return stop.value
+
+
+def oracle(app, d):
+    """The oracle's pieces (scroll to an item, choose from a menu) driving ``d``."""
+    return RemindersOracle(app, None, d)
 
 
 def titles(app, list_name=None):
@@ -77,7 +82,7 @@ def test_macos_info_dialog_cancel_and_done(tasks):
     env, desk, app, d = session(tasks, "add_note", "macos")
     item = app.items[0]
     win = d.window("reminders")
-    point = play(desk, app._at(d, win, item))
+    point = play(desk, oracle(app, d)._at(win, item))
     desk.dispatch(d.click_at(*point, "double_click"))
     dlg = d.dialog(win)
     play(desk, d.set_field(dlg, "info.notes", "Gate code 1234"))
@@ -113,7 +118,7 @@ def test_macos_context_menu_rename_and_delete_key(tasks):
     desk.dispatch(d.click(dlg, "listname.ok"))
     assert new in app.list_names() and old not in app.list_names() and env.check()[0] is True
     item = app.items[0]
-    point = play(desk, app._at(d, win, item))
+    point = play(desk, oracle(app, d)._at(win, item))
     desk.dispatch(d.click_at(*point))
     desk.dispatch(d.keys("delete"))
     assert not app.items
@@ -138,7 +143,7 @@ def test_windows_pane_note_commits_when_the_caret_leaves(tasks):
     env, desk, app, d = session(tasks, "add_note", "windows")
     item = app.items[0]
     win = d.window("reminders")
-    desk.dispatch(d.click_at(*play(desk, app._at(d, win, item))))
+    desk.dispatch(d.click_at(*play(desk, oracle(app, d)._at(win, item))))
     play(desk, d.set_field(win, "pane.notes", "Bring the receipt"))
     assert item["notes"] == "" and win.widget("pane.notes").value == "Bring the receipt"
     desk.dispatch(d.click(win, "pane.footer"))  # the pane's background
@@ -154,17 +159,17 @@ def test_windows_star_context_menu_move_and_delete_confirm(tasks):
     params = pick(tasks, "move_to_list", "windows").params
     item = app.items[0]
     win = d.window("reminders")
-    play(desk, app._show(d, win, params["from_list"]))
-    desk.dispatch(d.click_at(*play(desk, app._at(d, win, item, "star"))))
+    play(desk, oracle(app, d)._show(win, params["from_list"]))
+    desk.dispatch(d.click_at(*play(desk, oracle(app, d)._at(win, item, "star"))))
     assert item["flagged"] is True
-    desk.dispatch(d.click_at(*play(desk, app._at(d, win, item)), "right_click"))
+    desk.dispatch(d.click_at(*play(desk, oracle(app, d)._at(win, item)), "right_click"))
     labels = [i.label for i, _ in desk.popup.item_rects()]
     assert "Remove importance" in labels and f"Move task to {params['entry']['list']}" in labels
-    play(desk, app._popup_choose(d, f"move:{params['entry']['list']}"))
+    play(desk, oracle(app, d)._popup_choose(f"move:{params['entry']['list']}"))
     assert env.check()[0] is True
-    play(desk, app._show(d, win, params["entry"]["list"]))
-    desk.dispatch(d.click_at(*play(desk, app._at(d, win, item)), "right_click"))
-    play(desk, app._popup_choose(d, "Delete task"))
+    play(desk, oracle(app, d)._show(win, params["entry"]["list"]))
+    desk.dispatch(d.click_at(*play(desk, oracle(app, d)._at(win, item)), "right_click"))
+    play(desk, oracle(app, d)._popup_choose("Delete task"))
     desk.dispatch(d.click(d.dialog(win), "confirm.cancel"))
     assert app.items == [item]
 
@@ -173,7 +178,7 @@ def test_windows_completed_tasks_move_to_their_section(tasks):
     env, desk, app, d = session(tasks, "complete_reminder", "windows")
     item = app.items[0]
     win = d.window("reminders")
-    desk.dispatch(d.click_at(*play(desk, app._at(d, win, item, "circle"))))
+    desk.dispatch(d.click_at(*play(desk, oracle(app, d)._at(win, item, "circle"))))
     rows = win.widget("rem.items").rows
     assert item["completed"] and rows[0] == ("header", "Completed  1") and rows[1][1] is item
 
@@ -182,14 +187,17 @@ def test_gnome_drag_to_list_list_menu_and_multiline_paste(tasks):
     env, desk, app, d = session(tasks, "move_to_list", "linux")
     params = pick(tasks, "move_to_list", "linux").params
     win = d.window("reminders")
-    play(desk, app._show(d, win, params["from_list"]))
+    play(desk, oracle(app, d)._show(win, params["from_list"]))
     play(
-        desk, app._o_move(d, params["entry"]["title"], params["from_list"], params["entry"]["list"])
+        desk,
+        oracle(app, d)._o_move(
+            params["entry"]["title"], params["from_list"], params["entry"]["list"]
+        ),
     )
     assert env.check()[0] is True
     item = app.items[0]
-    play(desk, app._show(d, win, params["entry"]["list"]))
-    desk.dispatch(d.click_at(*play(desk, app._at(d, win, item))))
+    play(desk, oracle(app, d)._show(win, params["entry"]["list"]))
+    desk.dispatch(d.click_at(*play(desk, oracle(app, d)._at(win, item))))
     play(desk, d.choose(win, "pane.list", params["from_list"]))  # the pane's List moves it back
     assert item["list"] == params["from_list"] and env.check()[0] is False
     desk.dispatch(d.click(win, "rem.list_menu"))
@@ -213,7 +221,7 @@ def test_gnome_pane_delete_and_inbox_is_protected(tasks):
     assert not any(i.enabled for i in desk.popup.items)
     desk.dispatch(d.keys("escape"))
     item = next(it for it in app.items if it["title"] == params["title"])
-    desk.dispatch(d.click_at(*play(desk, app._at(d, win, item))))
+    desk.dispatch(d.click_at(*play(desk, oracle(app, d)._at(win, item))))
     desk.dispatch(d.click(win, "pane.delete"))
     assert titles(app) == [params["other"]] and env.check()[0] is True
 
@@ -244,7 +252,7 @@ def test_scrolls_to_an_item_below_the_fold(tasks):
         if it["title"] == pick(tasks, "complete_reminder", "macos").params["title"]
     )
     actions = []
-    gen = app._at(d, win, target, "circle")
+    gen = oracle(app, d)._at(win, target, "circle")
     while True:
         try:
             action = next(gen)

@@ -10,7 +10,8 @@ import pytest
 
 from cua_bench.checkers import evaluate
 from cua_bench.envs.sim import SimDesktopEnv
-from cua_bench.envs.sim.apps.sticky_notes import COLORS
+from cua_bench.envs.sim.apps.sticky_notes import StickyNotesOracle
+from cua_bench.envs.sim.apps.sticky_notes.data import COLORS
 from cua_bench.envs.sim.oracle import Driver
 from cua_bench.envs.sim.solve import solve_task
 from cua_bench.schema import Action
@@ -40,12 +41,13 @@ def _front_note(env, task, text):
     """Launch the app if needed and bring the note ``text`` forward."""
     app = env.desktop.apps["sticky_notes"]
     d = Driver(env.desktop)
+    oracle = StickyNotesOracle(app, task, d)
     box = {}
 
     def go():
         if not app.running:
-            yield from app._launch(d)
-        box["win"] = yield from app._note(d, app.find(text))
+            yield from oracle._launch()
+        box["win"] = yield from oracle._note(app.find(text))
 
     _run(env, go())
     return app, d, box["win"]
@@ -73,7 +75,7 @@ def test_closing_a_note_hides_it_instead_of_deleting(one_per_template, look):
         close = next(r for n, r in win.chrome_buttons() if n == "close")
         env.step(d.click_at(*win.to_screen(close).center))
     else:
-        _run(env, app._right_click(d, win, "Close"))
+        _run(env, StickyNotesOracle(app, task, d)._right_click(win, "Close"))
     assert app.window_of(app.find(task.params["note"])) is None
     assert evaluate(task.checker, env.state()).success is False
     # it comes back from the notes list / the launcher, and can then be deleted
@@ -81,8 +83,9 @@ def test_closing_a_note_hides_it_instead_of_deleting(one_per_template, look):
 
     def again():
         nonlocal win
-        win = yield from app._note(d, app.find(task.params["note"]))
-        yield from app._delete(d, win, skip=False)
+        oracle = StickyNotesOracle(app, task, d)
+        win = yield from oracle._note(app.find(task.params["note"]))
+        yield from oracle._delete(win, skip=False)
 
     _run(env, again())
     assert env.check()[0] is True
@@ -120,7 +123,7 @@ def test_each_look_offers_its_own_menus(one_per_template):
     task = one_per_template[("linux", "recolor_note")]
     env = _env(task)
     app, d, win = _front_note(env, task, task.params["note"])
-    _run(env, app._right_click(d, win, "Properties…"))
+    _run(env, StickyNotesOracle(app, task, d)._right_click(win, "Properties…"))
     dlg = env.desktop.dialog_of(win)
     assert dlg.title == "Pad Properties"
     _run(env, d.choose(dlg, "props.color", task.params["color"].title()))

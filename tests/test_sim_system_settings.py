@@ -10,7 +10,12 @@ import pytest
 
 from cua_bench.checkers import evaluate
 from cua_bench.envs.sim import SimDesktopEnv
-from cua_bench.envs.sim.apps._settings_kit import CHILDREN, EXTRA_LABELS, SIDEBAR
+from cua_bench.envs.sim.apps.system_settings import (
+    CHILDREN,
+    EXTRA_LABELS,
+    SIDEBAR,
+    SystemSettingsOracle,
+)
 from cua_bench.envs.sim.oracle import Driver
 from cua_bench.envs.sim.solve import solve_task
 from cua_bench.schema import Action
@@ -140,11 +145,12 @@ def test_no_page_spills_out_of_the_window(one_per_template, look):
 
 
 def test_macos_view_menu_and_night_shift_sheet(one_per_template):
-    env = _env(one_per_template[("macos", "night_light_schedule")], seed=3)
+    task = one_per_template[("macos", "night_light_schedule")]
+    env = _env(task, seed=3)
     desk = env.desktop
     app = desk.apps["system_settings"]
     d = Driver(desk)
-    _run(env, app._window(d))
+    _run(env, SystemSettingsOracle(app, task, d)._window())
     win = app.main_windows()[-1]
     _run(env, d.menu(win, "View", "Displays"))
     assert app.page(win) == ("displays",)
@@ -167,7 +173,9 @@ def test_windows_wrong_place_is_country_not_regional_format(one_per_template):
 
     def go():
         nonlocal win
-        win = yield from app._goto(d, "time_language", "language_region")
+        win = yield from SystemSettingsOracle(app, task, d)._goto(
+            "time_language", "language_region"
+        )
 
     _run(env, go())
     region = task.params["region"]["name"]
@@ -187,8 +195,9 @@ def test_wifi_wrong_password_keeps_the_dialog_and_joins_nothing(one_per_template
 
     def go():
         nonlocal win
-        win = yield from app._goto(d, "wifi")
-        yield from app._toggle(d, win, "wifi.enabled", True)
+        oracle = SystemSettingsOracle(app, task, d)
+        win = yield from oracle._goto("wifi")
+        yield from oracle._toggle(win, "wifi.enabled", True)
 
     _run(env, go())
     _run(env, d.select_row(win, "wifi.networks", task.params["net"]))  # GNOME: one click

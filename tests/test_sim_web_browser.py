@@ -10,7 +10,7 @@ from collections.abc import Iterator
 import pytest
 
 from cua_bench.envs.sim import SimDesktopEnv
-from cua_bench.envs.sim.apps.web_browser import WebBrowserApp
+from cua_bench.envs.sim.apps.web_browser import WebBrowserApp, WebBrowserOracle
 from cua_bench.envs.sim.oracle import Driver
 from cua_bench.envs.sim.solve import solve_task
 from cua_bench.schema import Action
@@ -39,8 +39,14 @@ def start(tasks, template: str, os: str, seed: int = 0, distractors: bool = True
     env.reset(seed=seed, options={"task": first(tasks, template, os)})
     app: WebBrowserApp = env.desktop.apps["web_browser"]
     d = Driver(env.desktop)
-    win = yield_from(env, app._browser(d))
+    win = yield_from(env, oracle(env, d)._browser())
     return env, d, app, win
+
+
+def oracle(env: SimDesktopEnv, d: Driver) -> WebBrowserOracle:
+    """The browser's oracle on the env's task, for its pieces (the front window, a
+    settings page, an item of the open menu)."""
+    return WebBrowserOracle(env.desktop.apps["web_browser"], env.task, d)
 
 
 def yield_from(env: SimDesktopEnv, gen: Iterator[Action]):
@@ -60,13 +66,13 @@ def popup_labels(env: SimDesktopEnv) -> list[str]:
 # ---------------------------------------------------------------- near misses
 
 
-@pytest.mark.parametrize("mistake", WebBrowserApp.near_misses)
+@pytest.mark.parametrize("mistake", WebBrowserOracle.near_misses)
 def test_every_near_miss_fails_the_checker(tasks, mistake):
     passed, seen = [], set()
     for task in tasks:
         if (task.template_id, task.os) in seen:
             continue
-        if mistake == "wrong_place" and not WebBrowserApp.supports_wrong_place(
+        if mistake == "wrong_place" and not WebBrowserOracle.supports_wrong_place(
             task.template_id, task.os
         ):
             continue
@@ -110,7 +116,7 @@ def test_renamed_bookmark_without_enter_keeps_its_old_name(tasks):
 def test_firefox_cookie_removal_waits_for_save_changes(tasks):
     env, d, app, win = start(tasks, "clear_site_data", "linux")
     domain = env.task.params["site"]["domain"]
-    yield_from(env, app._settings(d, "data"))
+    yield_from(env, oracle(env, d)._settings("data"))
     win = app.front_browser()
     env.step(d.click(win, "set.manage_data"))
     dlg = d.dialog(win)
@@ -187,7 +193,7 @@ def test_firefox_menu_is_in_the_toolbar_and_library_is_a_window(tasks):
 @pytest.mark.parametrize("os", LOOKS)
 def test_settings_paths_named_in_the_phrasings(tasks, os):
     env, d, app, win = start(tasks, "default_zoom", os)
-    where = yield_from(env, app._settings(d, "zoom"))
+    where = yield_from(env, oracle(env, d)._settings("zoom"))
     if os == "macos":
         play(env, d.select_row(where, "ws.sections", "Page Zoom"))
         assert where.widget("ws.default_label").text == "When visiting other websites:"
@@ -196,7 +202,7 @@ def test_settings_paths_named_in_the_phrasings(tasks, os):
         assert where.widget("set.zoom").options[
             where.widget("set.zoom").options.index("100%") + 1
         ] == ("110%")
-    downloads = yield_from(env, app._settings(d, "downloads"))
+    downloads = yield_from(env, oracle(env, d)._settings("downloads"))
     button = {
         "macos": "prefs.download_location",
         "windows": "set.dl_change",
@@ -267,7 +273,7 @@ def test_pinned_tab_moves_to_the_left(tasks):
     tab = next(t for t in app.tabs if domain in t["url"])
     env.step(d.click(win, f"tab.{tab['id']}", kind="right_click"))
     assert "Pin tab" in popup_labels(env)
-    play(env, app._pick(d, "Pin tab"))
+    play(env, oracle(env, d)._pick("Pin tab"))
     assert app.tabs_of(tab["window"])[0] is tab and env.check()[0] is True
     assert win.widget(f"tab.{tab['id']}").rect.w == 44  # a pinned tab shows only its icon
 

@@ -185,6 +185,11 @@ class AppOracle(Generic[AppT]):
     or list). A wrong value needs no support here: the near-miss policy changes a slot
     value before calling the oracle."""
 
+    instead_of_wrong_place: ClassVar[str | None] = None
+    """What an oracle does when asked for 'wrong_place' on a task that has no wrong
+    place (:meth:`has_wrong_place` is False): None solves it right, 'skip_commit'
+    leaves it unconfirmed instead."""
+
     def __init__(self, app: AppT, task: Task, d: Driver) -> None:
         self.app = app
         self.task = task
@@ -200,6 +205,10 @@ class AppOracle(Generic[AppT]):
         """The near miss that puts the right value in the wrong place."""
         return self.d.mistake == "wrong_place"
 
+    def has_wrong_place(self) -> bool:
+        """Whether this task has a plausible 'right value, wrong place' ending."""
+        return True
+
     @classmethod
     def templates(cls) -> list[str]:
         """The template ids this oracle solves."""
@@ -210,5 +219,7 @@ class AppOracle(Generic[AppT]):
         solve = getattr(self, f"solve_{tid}", None)
         if solve is None:
             raise OracleError(f"{self.app.app_id} has no oracle for template {tid!r}")
+        if self.wrong_place and self.instead_of_wrong_place and not self.has_wrong_place():
+            self.d.mistake = self.instead_of_wrong_place
         yield from solve(self.task.params)
         yield self.d.finish()
