@@ -4,6 +4,9 @@ what the judge sees, pixel for pixel."""
 
 from __future__ import annotations
 
+import os
+from concurrent.futures import ProcessPoolExecutor
+
 import pytest
 
 from cua_bench.envs.sim import SUPPORTED_APPS
@@ -22,9 +25,24 @@ def test_golden_covers_every_supported_app(golden):
     assert sorted(golden) == sorted(SUPPORTED_APPS)
 
 
+@pytest.fixture(scope="module")
+def recomputed(request):
+    """The record of every app this session selected, computed on all cores at once."""
+    wanted = sorted(
+        {
+            item.callspec.params["app"]
+            for item in request.session.items
+            if getattr(item, "originalname", None) == "test_oracle_frames_match_golden"
+        }
+    )
+    workers = max(1, min(len(wanted), os.cpu_count() or 1))
+    with ProcessPoolExecutor(max_workers=workers) as pool:
+        return dict(zip(wanted, pool.map(app_record, wanted), strict=True))
+
+
 @pytest.mark.parametrize("app", sorted(SUPPORTED_APPS))
-def test_oracle_frames_match_golden(app, golden):
-    want, got = golden[app], app_record(app)
+def test_oracle_frames_match_golden(app, golden, recomputed):
+    want, got = golden[app], recomputed[app]
     assert sorted(got) == sorted(want), "the set of (template, OS, seed) episodes changed"
     changed = []
     for key in sorted(want):
