@@ -15,6 +15,7 @@ Records:
   later, each in its own append-only table keyed by episode id and who produced it.
 - :class:`CalibrationRow`: one labelled, judged episode as calibration reads it.
 - :class:`SplitAssignment`: the split metadata table written beside a task dataset.
+- :class:`TaskJudgeability`: whether a task's success shows on its final frame.
 """
 
 from __future__ import annotations
@@ -412,6 +413,33 @@ class SplitAssignment(Record):
     split: SplitName = doc("Split the task is in.")
 
 
+class TaskJudgeability(Record):
+    """Whether a task's success shows on its final frame: what a judge that sees only
+    the last screenshot can possibly tell (computed by an environment, never hand-set)."""
+
+    record_name: ClassVar[str] = "task_judgeability"
+
+    task_id: str = doc("Task id.")
+    app: str = doc("App id.")
+    template_id: str | None = doc("Template of the task.", default=None)
+    os: OsName = doc("OS of the task.")
+    look: str = doc("Look the environment drew (the task's OS for the simulated desktop).")
+    env: str = doc("Environment id that computed it, e.g. 'cua-bench/sim-v0'.")
+    seed: int = doc("Episode seed of the two runs compared.")
+    success_visible: bool | None = doc(
+        "True when the oracle's final frame differs (clock and notifications masked) from "
+        "the final frame of the same run with its committing action left out; null when "
+        "the oracle did not solve the task.",
+        default=None,
+    )
+    committing_step: int | None = doc(
+        "0-based index of the committing action: the last one after which the checker turned true.",
+        default=None,
+    )
+    steps: int = doc("Actions the oracle took, its final finished() included.", default=0)
+    detail: str | None = doc("Why success_visible is null, when it is.", default=None)
+
+
 RECORD_TYPES: dict[str, type[Record]] = {
     cls.record_name: cls
     for cls in (
@@ -425,6 +453,7 @@ RECORD_TYPES: dict[str, type[Record]] = {
         Reward,
         CalibrationRow,
         SplitAssignment,
+        TaskJudgeability,
     )
 }
 

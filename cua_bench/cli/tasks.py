@@ -30,6 +30,7 @@ def tasks() -> None:
       cua-bench tasks list notes --os macos
       cua-bench tasks show text_editor
       cua-bench tasks validate
+      cua-bench tasks judgeability --env sim --out out/judgeability.parquet
     """
 
 
@@ -184,3 +185,93 @@ def validate_cmd(catalog: Path | None, apps: tuple[str, ...] | None, seed: int) 
     if problems:
         raise CuaBenchError(f"{len(problems)} problem(s) in {cat.root}")
     click.echo("catalog OK")
+
+
+@tasks.command("judgeability")
+@catalog_option
+@apps_option
+@os_option
+@seed_option("Generation seed (which slot values each task gets).")
+@click.option(
+    "--env",
+    "env_name",
+    default="sim",
+    show_default=True,
+    help="Environment (only sim has oracles).",
+)
+@click.option("--episode-seed", default=0, show_default=True, help="Seed of the episodes compared.")
+@click.option(
+    "--out",
+    type=click.Path(path_type=Path, dir_okay=False),
+    required=True,
+    help="Parquet file to write (TaskJudgeability rows).",
+)
+@click.option("--overwrite", is_flag=True, help="Replace --out if it exists.")
+def judgeability_cmd(
+    catalog: Path | None,
+    apps: tuple[str, ...] | None,
+    oses: tuple[str, ...],
+    seed: int,
+    env_name: str,
+    episode_seed: int,
+    out: Path,
+    overwrite: bool,
+) -> None:
+    """Compute success_visible for every task the environment supports.
+
+    The oracle solves each task; the same seed is replayed without its committing
+    action (the last one after which the checker turned true); success is visible when
+    the two final frames differ outside the clock and notifications.
+
+    \b
+    Example:
+      cua-bench tasks judgeability --env sim --apps mail,notes --out out/judgeability.parquet
+    """
+    import io
+
+    import pyarrow.parquet as pq
+    from rich.progress import Progress
+
+    from cua_bench.envs.registry import env_id, supported_apps
+    from cua_bench.io import atomic_write_bytes
+    from cua_bench.schema import TaskJudgeability, to_table
+    from cua_bench.splits.build import PARQUET_OPTIONS
+    from cua_bench.tasks import generate_tasks
+
+    if env_id(env_name) != "cua-bench/sim-v0":
+        raise CuaBenchError(f"--env {env_name}: only the simulated desktop (sim) has oracles")
+    if out.exists() and not overwrite:
+        raise CuaBenchError(f"{out} already exists; pass --overwrite to replace it")
+    from cua_bench.envs.sim import SimDesktopEnv
+    from cua_bench.envs.sim.judgeability import judge_task
+
+    cat = load_catalog_from(catalog)
+    sim_apps = supported_apps(env_name)
+    if apps is not None:
+        unsupported = [a for a in apps if a not in sim_apps]
+        if unsupported:
+            raise CuaBenchError(
+                f"--apps {', '.join(unsupported)}: not supported by {env_name} "
+                f"(supported: {', '.join(sorted(sim_apps))})"
+            )
+    todo = generate_tasks(cat, seed=seed, oses=oses, apps=apps or sorted(sim_apps))
+    env = SimDesktopEnv()
+    rows = []
+    with Progress(transient=True) as progress:
+        bar = progress.add_task("judgeability", total=len(todo))
+        for task in todo:
+            rows.append(judge_task(task, episode_seed, env=env))
+            progress.advance(bar)
+    buffer = io.BytesIO()
+    pq.write_table(to_table(rows, TaskJudgeability), buffer, **PARQUET_OPTIONS)
+    atomic_write_bytes(out, buffer.getvalue())
+    per_app: dict[str, list[int]] = {}
+    for r in rows:
+        counts = per_app.setdefault(r.app, [0, 0, 0])
+        counts[0 if r.success_visible else 1 if r.success_visible is False else 2] += 1
+    for app, (vis, hidden, unsolved) in sorted(per_app.items()):
+        click.echo(
+            f"{app}: success visible on {vis} of {vis + hidden + unsolved} tasks"
+            f" ({hidden} not visible, {unsolved} not solved by the oracle)"
+        )
+    click.echo(f"wrote {len(rows)} rows to {out}")

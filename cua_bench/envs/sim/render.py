@@ -171,6 +171,21 @@ def _draw_top_bar(img: Image.Image, desk: Desktop) -> None:
         draw_text(img, (desk.width - 70, y), "♪  ⚙ ▾", color, size)
 
 
+def clock_rects(desk: Desktop) -> list[Rect]:
+    """Where the OS bars draw the date and time (what judgeability masks: the clock
+    says nothing about a task)."""
+    t = desk.theme
+    out = []
+    if t.top_bar and t.top_bar["kind"] == "menubar":
+        out.append(Rect(desk.width - 144, 0, 144, t.top_height))
+    elif t.top_bar:
+        w = text_width("Mon Jan 4  09:41", t.font_size, True) + 8
+        out.append(Rect((desk.width - w) // 2, 0, w, t.top_height))
+    if t.bottom_bar and t.bottom_bar["kind"] != "dock":
+        out.append(Rect(desk.width - 84, desk.height - t.bottom_height, 84, t.bottom_height))
+    return out
+
+
 def _draw_bottom_bar(img: Image.Image, desk: Desktop) -> None:
     t = desk.theme
     bar = t.bottom_bar
