@@ -15,9 +15,7 @@ from __future__ import annotations
 
 import hashlib
 import json
-import os
 import sys
-import tempfile
 from pathlib import Path
 from typing import Any
 
@@ -85,17 +83,19 @@ def load() -> dict[str, Any]:
 def write(apps: list[str]) -> None:
     from cua_bench.envs.sim import SUPPORTED_APPS
 
+    unknown = sorted(set(apps) - set(SUPPORTED_APPS))
+    if unknown:
+        raise SystemExit(
+            f"not sim apps: {', '.join(unknown)} (choose from {', '.join(SUPPORTED_APPS)})"
+        )
     data = load() if GOLDEN.exists() else {"format": GOLDEN_FORMAT, "apps": {}}
     for app in apps:
         print(f"{app} ...", file=sys.stderr, flush=True)
         data["apps"][app] = app_record(app)
     data["apps"] = {a: data["apps"][a] for a in sorted(data["apps"]) if a in SUPPORTED_APPS}
-    GOLDEN.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=GOLDEN.parent, prefix=".sim_frames.", suffix=".tmp")
-    with os.fdopen(fd, "w") as fh:
-        json.dump(data, fh, indent=1, sort_keys=True)
-        fh.write("\n")
-    os.replace(tmp, GOLDEN)
+    from cua_bench.io import atomic_write_text
+
+    atomic_write_text(GOLDEN, json.dumps(data, indent=1, sort_keys=True) + "\n")
 
 
 if __name__ == "__main__":

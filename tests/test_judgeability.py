@@ -1,7 +1,12 @@
 """success_visible: computed from two real runs of the sim, masked only where the clock
-and notifications are, and written by ``cua-bench tasks judgeability``."""
+and notifications are, and written by ``cua-bench tasks judgeability`` (which a Ctrl-C
+or a kill -9 leaves with the previous table and no temporary file)."""
 
 from __future__ import annotations
+
+import os
+import signal
+import time
 
 import numpy as np
 import pyarrow.parquet as pq
@@ -14,7 +19,8 @@ from cua_bench.envs.sim.render import clock_rects
 from cua_bench.schema import TaskJudgeability, from_table
 from cua_bench.tasks import generate_tasks
 
-from conftest import run_cli
+import rolloutproc as rp
+from conftest import copy_shipped, run_cli
 
 
 def first_task(catalog, app, template, os="linux"):
@@ -98,4 +104,41 @@ def test_cli_refuses_apps_the_env_cannot_run(tmp_path):
     res = run_cli("tasks", "judgeability", "--apps", "finder", "--out", str(tmp_path / "x.parquet"))
     assert res.returncode == 2
     assert "not supported by sim" in res.stderr
+    assert not (tmp_path / "x.parquet").exists()
+
+
+def _busy(proc, seconds: float = 4.0) -> None:
+    """Let the command get past start-up into the oracle runs (the whole set takes minutes)."""
+    time.sleep(seconds)
+    assert proc.poll() is None, proc.communicate()
+
+
+@pytest.mark.parametrize("sig", [signal.SIGINT, signal.SIGKILL])
+def test_interrupted_run_leaves_the_old_table_and_no_temporary(tmp_path, sig):
+    out = tmp_path / "j.parquet"
+    out.write_bytes(b"the previous table")
+    proc = rp.start("tasks", "judgeability", "--out", str(out), "--overwrite")
+    try:
+        _busy(proc)
+        os.killpg(proc.pid, sig)
+        code, _, err = rp.finish(proc)
+    finally:
+        rp.kill_all(proc.pid)
+    assert code == (130 if sig == signal.SIGINT else -signal.SIGKILL), err
+    assert out.read_bytes() == b"the previous table"
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["j.parquet"]
+
+
+def test_hostile_inputs_exit_2_naming_the_problem(tmp_path):
+    res = run_cli("tasks", "judgeability", "--apps", "notes", "--out", str(tmp_path))
+    assert res.returncode == 2 and "is a directory" in res.stderr
+    bad = tmp_path / "catalog"
+    copy_shipped(bad)
+    (bad / "templates" / "notes.yaml").write_text("templates: [\n")
+    res = run_cli(
+        "tasks", "judgeability", "--catalog", str(bad), "--out", str(tmp_path / "x.parquet")
+    )
+    assert res.returncode == 2 and "notes.yaml" in res.stderr
+    res = run_cli("tasks", "judgeability", "--env", "osworld", "--out", str(tmp_path / "x.parquet"))
+    assert res.returncode == 2 and "unknown environment" in res.stderr
     assert not (tmp_path / "x.parquet").exists()

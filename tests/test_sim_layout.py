@@ -35,7 +35,7 @@ def test_no_import_cycles(imports):
 
 def test_sim_core_does_not_import_the_apps(imports):
     core = [m for m in imports if m.startswith("cua_bench.envs.sim.") and ".apps" not in m]
-    below = {"env", "solve", "__init__"}  # the environment builds the apps; all else is below
+    below = {"env", "solve", "judgeability"}  # these run the apps; all else is below them
     for module in core:
         if module.rsplit(".", 1)[-1] in below:
             continue

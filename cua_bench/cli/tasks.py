@@ -232,13 +232,13 @@ def judgeability_cmd(
     import pyarrow.parquet as pq
     from rich.progress import Progress
 
-    from cua_bench.envs.registry import env_id, supported_apps
+    from cua_bench.envs.registry import resolve_env, supported_apps
     from cua_bench.io import atomic_write_bytes
     from cua_bench.schema import TaskJudgeability, to_table
     from cua_bench.splits.build import PARQUET_OPTIONS
     from cua_bench.tasks import generate_tasks
 
-    if env_id(env_name) != "cua-bench/sim-v0":
+    if resolve_env(env_name) != "sim":
         raise CuaBenchError(f"--env {env_name}: only the simulated desktop (sim) has oracles")
     if out.exists() and not overwrite:
         raise CuaBenchError(f"{out} already exists; pass --overwrite to replace it")
@@ -265,11 +265,9 @@ def judgeability_cmd(
     buffer = io.BytesIO()
     pq.write_table(to_table(rows, TaskJudgeability), buffer, **PARQUET_OPTIONS)
     atomic_write_bytes(out, buffer.getvalue())
-    per_app: dict[str, list[int]] = {}
-    for r in rows:
-        counts = per_app.setdefault(r.app, [0, 0, 0])
-        counts[0 if r.success_visible else 1 if r.success_visible is False else 2] += 1
-    for app, (vis, hidden, unsolved) in sorted(per_app.items()):
+    counts = Counter((r.app, r.success_visible) for r in rows)
+    for app in sorted({r.app for r in rows}):
+        vis, hidden, unsolved = (counts[app, v] for v in (True, False, None))
         click.echo(
             f"{app}: success visible on {vis} of {vis + hidden + unsolved} tasks"
             f" ({hidden} not visible, {unsolved} not solved by the oracle)"

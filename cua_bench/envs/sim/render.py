@@ -19,6 +19,11 @@ from cua_bench.envs.sim.text import draw_text, fit_text, line_height, text_width
 from cua_bench.envs.sim.theme import Theme
 from cua_bench.envs.sim.window import Window
 
+# What the OS bars show as the date and time (clock_rects masks where they are).
+MENUBAR_CLOCK = "Mon Jan 4  9:41 AM"
+GNOME_CLOCK = "Mon Jan 4  09:41"
+TASKBAR_CLOCK = "9:41 AM"
+
 
 def wallpaper(theme: Theme, size: tuple[int, int]) -> Image.Image:
     """A vertical gradient in the look's colours (cached per look and size)."""
@@ -155,15 +160,14 @@ def _draw_top_bar(img: Image.Image, desk: Desktop) -> None:
                 else ("Finder" if title == "__app__" else title)
             )
             draw_text(img, (r.x + 10, y), label, color, size, bold=title == "__app__")
-        draw_text(img, (desk.width - 140, y), "Mon Jan 4  9:41 AM", color, size)
+        draw_text(img, (desk.width - 140, y), MENUBAR_CLOCK, color, size)
     else:
         act = desk.activities_button()
         draw_text(img, (act.x + 8, y), "Activities", color, size, bold=True)
-        clock = "Mon Jan 4  09:41"
         draw_text(
             img,
-            ((desk.width - text_width(clock, size, True)) // 2, y),
-            clock,
+            ((desk.width - text_width(GNOME_CLOCK, size, True)) // 2, y),
+            GNOME_CLOCK,
             color,
             size,
             bold=True,
@@ -179,7 +183,7 @@ def clock_rects(desk: Desktop) -> list[Rect]:
     if t.top_bar and t.top_bar["kind"] == "menubar":
         out.append(Rect(desk.width - 144, 0, 144, t.top_height))
     elif t.top_bar:
-        w = text_width("Mon Jan 4  09:41", t.font_size, True) + 8
+        w = text_width(GNOME_CLOCK, t.font_size, True) + 8
         out.append(Rect((desk.width - w) // 2, 0, w, t.top_height))
     if t.bottom_bar and t.bottom_bar["kind"] != "dock":
         out.append(Rect(desk.width - 84, desk.height - t.bottom_height, 84, t.bottom_height))
@@ -215,7 +219,7 @@ def _draw_bottom_bar(img: Image.Image, desk: Desktop) -> None:
         draw_text(
             img,
             (desk.width - 80, top + (t.bottom_height - line_height(12)) // 2),
-            "9:41 AM",
+            TASKBAR_CLOCK,
             t.color("text"),
             12,
         )

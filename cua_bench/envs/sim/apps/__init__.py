@@ -23,7 +23,7 @@ def _exported(module: ModuleType, kind: type) -> list[type]:
         if isinstance(obj, type)
         and issubclass(obj, kind)
         and obj is not kind
-        and obj.__module__.startswith(module.__name__)
+        and (obj.__module__ == module.__name__ or obj.__module__.startswith(module.__name__ + "."))
     ]
 
 
@@ -35,7 +35,7 @@ def _discover() -> dict[str, type[App]]:
         module = importlib.import_module(f"{__name__}.{info.name}")
         apps = [a for a in _exported(module, App) if "app_id" in vars(a)]
         oracles = _exported(module, AppOracle)
-        if len(apps) != 1 or len(oracles) > 1:
+        if len(apps) != 1 or len(oracles) != 1:
             raise RuntimeError(
                 f"sim app package {module.__name__} must export one App subclass and its "
                 f"AppOracle (found apps {[a.__name__ for a in apps]}, "
@@ -44,8 +44,7 @@ def _discover() -> dict[str, type[App]]:
         app = apps[0]
         if app.app_id in found:
             raise RuntimeError(f"two sim apps claim {app.app_id!r}")
-        if oracles:
-            app.oracle_class = oracles[0]
+        app.oracle_class = oracles[0]
         found[app.app_id] = app
     return found
 
