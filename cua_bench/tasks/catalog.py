@@ -128,6 +128,10 @@ class Template(_Strict):
     checker: dict[str, Any] | None = None
     setup: list[dict[str, Any]] | None = None
     max_tasks: int = Field(default=MAX_PER_TEMPLATE, ge=1, le=MAX_PER_TEMPLATE)
+    revision: int = Field(default=1, ge=1)
+    """Bumped when the template's text, setup or checker changes in a way that changes
+    what its tasks mean: the revision enters the logical task id (from 2 on), so a
+    changed task gets a new id while every unchanged task keeps its own."""
 
     @field_validator("text", mode="before")
     @classmethod

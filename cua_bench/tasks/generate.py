@@ -174,10 +174,13 @@ def _allocate(caps: dict[str, int], total: int, rng: random.Random) -> dict[str,
     return alloc
 
 
-def logical_task_id(app: str, template_id: str, values: dict[str, Any]) -> str:
-    digest = hashlib.sha256(
-        canonical_json({"app": app, "template": template_id, "values": values}).encode()
-    )
+def logical_task_id(
+    app: str, template_id: str, values: dict[str, Any], revision: int = 1
+) -> str:
+    key: dict[str, Any] = {"app": app, "template": template_id, "values": values}
+    if revision > 1:  # revision 1 hashes as before, so unrevised templates keep their ids
+        key["revision"] = revision
+    digest = hashlib.sha256(canonical_json(key).encode())
     return f"{app}.{template_id}.{digest.hexdigest()[:10]}"
 
 
@@ -212,7 +215,7 @@ def generate_logical(
                     template_id=t.id,
                     values=values,
                     phrasing=(offset + i) % len(t.text),
-                    logical_task_id=logical_task_id(app, t.id, values),
+                    logical_task_id=logical_task_id(app, t.id, values, t.revision),
                 )
             )
     return out
