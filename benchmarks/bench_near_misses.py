@@ -4,7 +4,8 @@ On the calibration split of every app the simulated desktop supports, per app: o
 near-miss policy's failures, the share whose final frame is pixel-identical to the
 oracle's success frame (a judge cannot tell them apart) and the share that end on their
 own start frame (a trivially easy negative); the share of near misses that in fact
-succeed; and the share of tasks whose success is visible (``success_visible``, see
+succeed; the share of tasks left with no honest near-miss mode (target at most 10%);
+and the share of tasks whose success is visible (``success_visible``, see
 ``cua_bench/envs/sim/judgeability.py``). Frames are compared with the clock and the
 notifications masked. The issue's targets: at most 3% identical, at most 3% on the
 start frame.
@@ -31,7 +32,7 @@ from typing import Any
 from rich.console import Console
 from rich.table import Table
 
-COLUMNS = ("tasks", "nm_fail", "nm_identical", "nm_start", "nm_success", "visible")
+COLUMNS = ("tasks", "no_mode", "nm_fail", "nm_identical", "nm_start", "nm_success", "visible")
 
 
 def calibration_tasks(apps: list[str] | None) -> list[Any]:
@@ -65,6 +66,10 @@ def measure(apps: list[str] | None, seed: int, max_steps: int) -> dict[str, dict
     from cua_bench.policies.scripted import NearMissPolicy, OraclePolicy
 
     env = SimDesktopEnv()
+    try:
+        near_miss = NearMissPolicy(max_steps=max_steps)
+    except TypeError:  # an older checkout's policy, for --compare-with
+        near_miss = NearMissPolicy()
     out: dict[str, dict[str, int]] = defaultdict(lambda: dict.fromkeys(COLUMNS, 0))
     for task in calibration_tasks(apps):
         row = out[task.app]
@@ -72,8 +77,10 @@ def measure(apps: list[str] | None, seed: int, max_steps: int) -> dict[str, dict
         env.reset(seed=seed, options={"task": task})
         start = frame_and_masks(env)
         solved, ok = final_frame(env, OraclePolicy(), task, seed, max_steps)
-        missed, nm_ok = final_frame(env, NearMissPolicy(), task, seed, max_steps)
-        if nm_ok:
+        missed, nm_ok = final_frame(env, near_miss, task, seed, max_steps)
+        if near_miss.chosen is None:  # no honest near miss for this task: not one
+            row["no_mode"] += 1
+        elif nm_ok:
             row["nm_success"] += 1
         else:
             row["nm_fail"] += 1
@@ -93,7 +100,7 @@ def table(title: str, results: dict[str, dict[str, dict[str, int]]]) -> Table:
     tab = Table(title=title)
     tab.add_column("app")
     for name in results:
-        for col in ("identical/fail", "start/fail", "nm success", "visible"):
+        for col in ("identical/fail", "start/fail", "nm success", "no mode", "visible"):
             tab.add_column(f"{col} ({name})" if len(results) > 1 else col, justify="right")
     apps = sorted({a for r in results.values() for a in r})
     totals = {name: dict.fromkeys(COLUMNS, 0) for name in results}
@@ -110,6 +117,7 @@ def table(title: str, results: dict[str, dict[str, dict[str, int]]]) -> Table:
                 pct(r["nm_identical"], r["nm_fail"]),
                 pct(r["nm_start"], r["nm_fail"]),
                 pct(r["nm_success"], r["tasks"]),
+                pct(r["no_mode"], r["tasks"]),
                 pct(r["visible"], r["tasks"]),
             ]
         tab.add_row(*cells)

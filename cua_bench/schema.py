@@ -34,9 +34,12 @@ from pydantic import BaseModel, ConfigDict, Field
 
 from cua_bench.errors import SchemaError
 
-SCHEMA_VERSION = 1
+SCHEMA_VERSION = 2
 """Version of the record layouts below. Bump it, and register an upgrade in
-``UPGRADES``, whenever a change would make an old file read differently."""
+``UPGRADES``, whenever a change would make an old file read differently.
+
+History: 1, the first layout; 2, ``Episode.success_visible`` (null in older files) and
+``TaskJudgeability.near_misses`` / ``near_misses_dropped`` (empty in older files)."""
 
 VERSION_KEY = b"cua_bench.schema_version"
 RECORD_KEY = b"cua_bench.record"
@@ -299,6 +302,14 @@ class Episode(Record):
         "Ground truth from the environment's checker; null when the task has none.", default=None
     )
     success_detail: str | None = doc("The checker's explanation of its result.", default=None)
+    success_visible: bool | None = doc(
+        "Whether the task's success shows on the final frame at all: computed per task and "
+        "look by the environment (see TaskJudgeability and `cua-bench tasks judgeability`), "
+        "never from this episode; null when the environment cannot tell (an environment "
+        "without judgeability, a task its oracle could not solve, an error episode) and in "
+        "logs written before schema version 2.",
+        default=None,
+    )
     started_at: str | None = doc("ISO 8601 UTC time the episode started.", default=None)
     ended_at: str | None = doc("ISO 8601 UTC time the episode ended.", default=None)
 
@@ -438,6 +449,17 @@ class TaskJudgeability(Record):
     )
     steps: int = doc("Actions the oracle took, its final finished() included.", default=0)
     detail: str | None = doc("Why success_visible is null, when it is.", default=None)
+    near_misses: list[str] = doc(
+        "Near-miss modes that are honest for this task at this seed: they fail the checker "
+        "and end neither on the oracle's success frame nor on the start frame (see "
+        "cua_bench/envs/sim/near_miss.py). Empty: the task has no near miss.",
+        default_factory=list,
+    )
+    near_misses_dropped: JsonValue = doc(
+        "Near-miss modes dropped for this task, mode -> why (succeeds, "
+        "identical_to_success, start_frame, gave_up).",
+        default_factory=dict,
+    )
 
 
 RECORD_TYPES: dict[str, type[Record]] = {
@@ -599,8 +621,9 @@ def _from_row(cls: type[Record], row: dict[str, Any]) -> dict[str, Any]:
         value = row[name]
         if value is None:
             out[name] = None if kind not in ("records",) else []
-            if kind == "json" and cls.model_fields[name].default_factory is dict:
-                out[name] = {}
+            factory = cls.model_fields[name].default_factory
+            if factory in (dict, list):  # a null in an older file: the field's empty value
+                out[name] = factory()
             continue
         if kind == "image":
             out[name] = value.get("bytes") if isinstance(value, dict) else value
@@ -630,11 +653,30 @@ def from_table(table: pa.Table, cls: type[Record]) -> list[Record]:
 
 Upgrade = Callable[[pa.Table], pa.Table]
 
-UPGRADES: dict[tuple[str, int], Upgrade] = {}
+
+def _add_null_column(name: str, type_: pa.DataType) -> Upgrade:
+    """An upgrade step that adds column ``name`` as nulls (when the file lacks it)."""
+
+    def step(table: pa.Table) -> pa.Table:
+        if name in table.column_names:
+            return table
+        return table.append_column(pa.field(name, type_), pa.nulls(table.num_rows, type_))
+
+    step.__doc__ = f"Add {name} ({type_}) as nulls."
+    return step
+
+
+UPGRADES: dict[tuple[str, int], Upgrade] = {
+    # 1 -> 2: episodes record success_visible; older logs cannot tell, so null
+    ("episode", 1): _add_null_column("success_visible", pa.bool_()),
+}
 """(record name, version v) -> function taking a table at version v to version v + 1.
 
-Fields added with a default need no entry: :func:`upgrade_table` fills them with nulls
-after the registered steps. Register a step for renames, splits and value changes."""
+A record with no entry for a version needs no step: its files read as they are, and
+fields added with a default are filled by :func:`conform` (nulls, read back as the
+field's empty value). An explicit step documents a change and runs on the columns read
+(``("episode", 1)`` adds ``success_visible`` as nulls). Register one for renames, splits
+and value changes."""
 
 
 def file_version(schema: pa.Schema, *, file: str | Path | None = None) -> tuple[str | None, int]:

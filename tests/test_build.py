@@ -12,7 +12,7 @@ import pytest
 import yaml
 
 from cua_bench.errors import CuaBenchError
-from cua_bench.schema import VERSION_KEY
+from cua_bench.schema import SCHEMA_VERSION, VERSION_KEY
 from cua_bench.splits import build_splits
 
 APPS = ["text_editor", "calculator"]
@@ -53,7 +53,7 @@ def test_hub_layout_and_load_dataset(built):
 
 def test_files_carry_the_schema_version(built):
     meta = pq.read_schema(built / "data" / "rl_train-00000-of-00001.parquet").metadata
-    assert meta[VERSION_KEY] == b"1"
+    assert meta[VERSION_KEY] == str(SCHEMA_VERSION).encode()
 
 
 def test_same_seed_same_bytes_other_seed_other_splits(tmp_path, catalog, built):
@@ -102,7 +102,11 @@ def test_card_has_configs_counts_and_the_authors_names(built):
     assert "| `rl_train` | 120 | `learning` |" in text
     assert "| macos | 40 | 40 | 40 | 120 |" in text
     info = json.loads((built / "build_info.json").read_text())
-    assert info["seed"] == 0 and info["schema_version"] == 1 and len(info["catalog_sha256"]) == 64
+    assert (
+        info["seed"] == 0
+        and info["schema_version"] == SCHEMA_VERSION
+        and len(info["catalog_sha256"]) == 64
+    )
 
 
 def test_existing_output_needs_overwrite(tmp_path, catalog):

@@ -170,3 +170,51 @@ def test_setup_builds_the_state_a_checker_reads():
     )
     with pytest.raises(ValidationError):
         parse_setup([{"op": "file", "path": "relative.txt"}])
+
+
+def test_archive_checks_the_members_not_just_the_file():
+    spec = {
+        "kind": "archive",
+        "path": "~/Documents/Receipts.zip",
+        "contains": ["Receipts/a.txt", "Receipts/b.txt"],
+        "only": True,
+    }
+    good = DictState(
+        files={"~/Documents/Receipts.zip": "zip"},
+        archives={"~/Documents/Receipts.zip": ["Receipts/", "./Receipts/a.txt", "Receipts\\b.txt"]},
+    )
+    assert check(spec, good)
+    empty = DictState(
+        files={"~/Documents/Receipts.zip": "zip"}, archives={"~/Documents/Receipts.zip": []}
+    )
+    assert not check(spec, empty)  # an archive with the right name and nothing in it
+    assert not check(spec, DictState(files={"~/Documents/Receipts.zip": "zip"}))  # not an archive
+    extra = DictState(
+        files={"~/Documents/Receipts.zip": "zip"},
+        archives={"~/Documents/Receipts.zip": ["Receipts/a.txt", "Receipts/b.txt", "c.txt"]},
+    )
+    assert not check(spec, extra)  # only: no other members
+    assert check({**spec, "only": False}, extra)
+    assert not check({**spec, "only": False, "not_contains": "c.txt"}, extra)
+    assert not check({**spec, "match": "exact", "contains": ["receipts/a.txt"]}, good)
+
+
+@pytest.mark.parametrize(
+    "spec",
+    [
+        {"kind": "archive", "path": "~/a.zip"},
+        {"kind": "archive", "path": "~/a.zip", "contains": []},
+        {"kind": "archive", "path": "a.zip", "contains": ["x"]},
+    ],
+)
+def test_invalid_archive_specs_are_rejected(spec):
+    with pytest.raises(ValidationError):
+        parse_checker(spec)
+
+
+def test_sim_archives_list_their_members():
+    from cua_bench.envs.sim.fs import archive_members, archive_text
+
+    text = archive_text("zip", ["Receipts/a.txt", "Receipts/b c, d.txt"])
+    assert archive_members(text) == ["Receipts/a.txt", "Receipts/b c, d.txt"]
+    assert archive_members("zip archive") is None and archive_members(None) is None

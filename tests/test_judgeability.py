@@ -54,11 +54,11 @@ def test_clock_rects_cover_the_drawn_clock(look, catalog):
 
 def test_a_visible_success_and_its_committing_step(catalog):
     task = first_task(catalog, "text_editor", "font_size")
-    row = judge_task(task, 0)
+    row = judge_task(task, 0, env=SimDesktopEnv())
     assert row.success_visible is True
     assert row.detail is None
     assert 0 <= row.committing_step < row.steps - 1  # finish() comes after the commit
-    assert judge_task(task, 0) == row  # deterministic
+    assert judge_task(task, 0, env=SimDesktopEnv()) == row  # deterministic
 
 
 def test_a_success_that_leaves_no_trace(catalog):
@@ -69,7 +69,7 @@ def test_a_success_that_leaves_no_trace(catalog):
         for t in generate_tasks(catalog, apps=["file_manager"])
         if t.task_id == "macos.file_manager.show_hidden_files.6ddfc273e2"
     )
-    row = judge_task(task, 0)
+    row = judge_task(task, 0, env=SimDesktopEnv())
     assert row.success_visible is False
     assert row.committing_step == 3 and row.steps == 5
 
@@ -81,7 +81,7 @@ def test_unsolved_task_is_null_with_a_reason(catalog):
             "checker": {"kind": "state", "path": "text_editor.preferences.font_size", "value": -1}
         }
     )
-    row = judge_task(broken, 0)
+    row = judge_task(broken, 0, env=SimDesktopEnv())
     assert row.success_visible is None and row.committing_step is None
     assert "did not solve" in row.detail
 
@@ -96,6 +96,15 @@ def test_cli_writes_the_table(tmp_path):
     assert len(rows) == 60 and {r.app for r in rows} == {"text_editor"}
     assert all(r.success_visible is not None for r in rows)
     assert "text_editor: success visible on" in res.stdout
+    # near misses: every mode tried is either kept or dropped with its reason
+    from cua_bench.envs.sim.near_miss import OUTCOMES
+
+    assert sum(bool(r.near_misses) for r in rows) >= 54  # at most 10% without one
+    for r in rows:
+        assert not set(r.near_misses) & set(r.near_misses_dropped)
+        assert all(why.split(" ")[0] in OUTCOMES[1:] for why in r.near_misses_dropped.values())
+    assert any(r.near_misses_dropped for r in rows)
+    assert "with no honest near miss" in res.stdout
     again = run_cli("tasks", "judgeability", "--apps", "text_editor", "--out", str(out))
     assert again.returncode == 2 and "--overwrite" in again.stderr
 

@@ -181,7 +181,9 @@ def test_shard_from_a_newer_version_is_refused(tmp_path, monkeypatch):
     monkeypatch.setattr(schema, "SCHEMA_VERSION", schema.SCHEMA_VERSION + 1)
     write(tmp_path, 1)
     monkeypatch.undo()
-    with pytest.raises(SchemaError, match="newer than the 1 this cua-bench reads"):
+    with pytest.raises(
+        SchemaError, match=f"newer than the {schema.SCHEMA_VERSION} this cua-bench reads"
+    ):
         LogReader(tmp_path).episode_ids()
 
 

@@ -48,8 +48,14 @@ def test_wrong_value_perturbs_one_visible_slot(editor_tasks):
     import random
 
     task = next(t for t in editor_tasks if t.template_id == "new_file_with_sentence")
+    from cua_bench.resources import default_catalog_dir
+    from cua_bench.tasks import load_catalog
+
     other = perturb_task(task, random.Random(0))
-    changed = [k for k in task.params if task.params[k] != other.params[k]]
+    template = load_catalog(default_catalog_dir()).app(task.app).template(task.template_id)
+    sampled = [n for n, s in template.slots.items() if s.sampled]
+    changed = [k for k in sampled if task.params[k] != other.params[k]]
+    # one drawn slot changes; slots derived from it (a record's fields) follow
     assert len(changed) == 1 and other.instruction == task.instruction
 
 

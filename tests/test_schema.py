@@ -130,7 +130,8 @@ def test_newer_version_is_refused_with_a_clear_message():
     meta[schema.VERSION_KEY] = str(SCHEMA_VERSION + 1).encode()
     with pytest.raises(
         SchemaError,
-        match=r"f\.arrow: written with schema_version 2, newer than the 1 this cua-bench reads",
+        match=rf"f\.arrow: written with schema_version {SCHEMA_VERSION + 1}, newer than the "
+        rf"{SCHEMA_VERSION} this cua-bench reads",
     ):
         upgrade_table(table.replace_schema_metadata(meta), Task, file="f.arrow")
 
@@ -143,17 +144,18 @@ def test_file_without_version_or_of_another_record_is_refused():
 
 
 def test_older_version_is_upgraded_on_read(monkeypatch):
-    """A v1 file read by a v2 reader: registered steps run, new fields are filled."""
+    """A vN file read by a vN+1 reader: registered steps run, new fields are filled."""
     old = to_table([make_task(instruction="Old wording")], Task)
+    n = SCHEMA_VERSION
 
-    def rename_v1(table: pa.Table) -> pa.Table:  # v1 -> v2 upgrade: instruction text changes
+    def rename(table: pa.Table) -> pa.Table:  # vN -> vN+1 upgrade: instruction text changes
         col = pa.array([t.upper() for t in table.column("instruction").to_pylist()])
         return table.set_column(table.schema.get_field_index("instruction"), "instruction", col)
 
-    monkeypatch.setattr(schema, "SCHEMA_VERSION", 2)
-    monkeypatch.setitem(schema.UPGRADES, ("task", 1), rename_v1)
+    monkeypatch.setattr(schema, "SCHEMA_VERSION", n + 1)
+    monkeypatch.setitem(schema.UPGRADES, ("task", n), rename)
     upgraded = upgrade_table(old.drop_columns(["source_meta"]), Task)
-    assert upgraded.schema.metadata[schema.VERSION_KEY] == b"2"
+    assert upgraded.schema.metadata[schema.VERSION_KEY] == str(n + 1).encode()
     task = from_table(upgraded, Task)[0]
     assert task.instruction == "OLD WORDING"
     assert task.source_meta == {}  # a column missing in the old file is filled

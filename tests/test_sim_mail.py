@@ -299,8 +299,11 @@ def test_search_filters_the_list(mail_tasks):
 def test_seeded_distractors_vary_and_stay_out_of_the_pools(catalog, mail_tasks):
     pools = catalog.app("mail").pools
     subjects = set(pools["email_subjects"]) | {s["subject"] for s in pools["mail_newsletters"]}
+    subjects |= {m["subject"] for m in pools["mails"]}
     people = {p["email"] for p in pools["people"]}
     assert not subjects & {m[1] for m in DISTRACTOR_MESSAGES}
+    attachments = {m["attachment"] for m in pools["mails"]}
+    assert not attachments & {f for m in DISTRACTOR_MESSAGES for f in m[3]}
     assert not people & {m[0] for m in DISTRACTOR_MESSAGES}
     assert not set(pools["mail_folders"]) & set(DISTRACTOR_FOLDERS)
     task = first(mail_tasks, "macos", "create_folder")

@@ -29,13 +29,23 @@ class CheckState(Protocol):
     def get(self, path: str) -> Any:
         """The state value at a dotted path; raises ``KeyError`` when there is none."""
 
+    def archive_entries(self, path: str) -> list[str] | None:
+        """Member paths of the archive at ``path`` ('Receipts/notes.txt'), ``None`` when
+        there is no archive there (a real desktop lists the zip / tar / 7z file)."""
+
 
 @dataclass
 class DictState:
-    """State held in plain dicts: ``files`` maps paths to text (``None`` for folders)."""
+    """State held in plain dicts: ``files`` maps paths to text (``None`` for folders);
+    ``archives`` maps an archive file's path to its member paths."""
 
     files: dict[str, str | None] = field(default_factory=dict)
     state: dict[str, Any] = field(default_factory=dict)
+    archives: dict[str, list[str]] = field(default_factory=dict)
+
+    def archive_entries(self, path: str) -> list[str] | None:
+        path = _norm_path(path)
+        return list(self.archives[path]) if path in self.archives and path in self.files else None
 
     def file_text(self, path: str) -> str | None:
         return self.files.get(_norm_path(path))
@@ -207,6 +217,8 @@ def _evaluate(spec: dict[str, Any], state: CheckState) -> CheckResult:
             if compare(text, "contains", needle, match=match):
                 return CheckResult(False, f"{spec['path']} contains {needle!r}")
         return CheckResult(True, f"{spec['path']} has the expected content")
+    if kind == "archive":
+        return _archive(spec, state)
     if kind == "state":
         actual = _lookup(state, spec["path"])
         ok = compare(
@@ -243,6 +255,40 @@ def _evaluate(spec: dict[str, Any], state: CheckState) -> CheckResult:
         res = _evaluate(spec["check"], state)
         return CheckResult(not res.success, f"not ({res.detail})")
     raise ValueError(f"unknown checker kind {kind!r}")
+
+
+def member_path(entry: str) -> str:
+    """An archive member's path as checkers compare it: '/' separated, no leading './'
+    or '/', no trailing '/' ('' for the root)."""
+    entry = entry.replace("\\", "/")
+    while entry.startswith("./"):
+        entry = entry[2:]
+    return entry.strip("/")
+
+
+def _archive(spec: dict[str, Any], state: CheckState) -> CheckResult:
+    path = spec["path"]
+    reader = getattr(state, "archive_entries", None)
+    raw = reader(path) if reader is not None else None
+    if raw is None:
+        return CheckResult(False, f"{path} is not an archive this environment can read")
+    exact = spec.get("match", "normalized") == "exact"
+    key = (lambda v: member_path(str(v))) if exact else (lambda v: member_path(str(v)).casefold())
+    files = [e for e in raw if not str(e).replace("\\", "/").endswith("/")]
+    members = {key(e) for e in files}
+    # Folder entries are implied by the members inside them.
+    folders = {m.rsplit("/", i)[0] for m in members for i in range(1, m.count("/") + 1)}
+    for want in spec["contains"]:
+        if key(want) not in members:
+            return CheckResult(False, f"{path} lacks {want!r} (holds {sorted(members)})")
+    for unwanted in spec.get("not_contains") or []:
+        if key(unwanted) in members or key(unwanted) in folders:
+            return CheckResult(False, f"{path} holds {unwanted!r}")
+    if spec.get("only"):
+        extra = sorted(members - {key(w) for w in spec["contains"]})
+        if extra:
+            return CheckResult(False, f"{path} also holds {extra}")
+    return CheckResult(True, f"{path} holds the expected members")
 
 
 def apply_setup(ops: list[dict[str, Any]], state: DictState) -> None:

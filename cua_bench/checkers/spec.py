@@ -8,6 +8,10 @@ Kinds:
   'trash:a.txt' for an item in the Trash / Recycle Bin);
 - ``file_content``: ``path`` and any of ``equals``, ``starts_with``, ``ends_with``,
   ``contains``, ``not_contains`` (the last two take one text or a list);
+- ``archive``: the archive (zip, 7z, tar...) at ``path`` holds every member path of
+  ``contains`` ('Receipts/notes.txt'; relative to the archive root, '/' separated) and
+  none of ``not_contains``; ``only: true`` allows no other file members (folder entries
+  do not count);
 - ``state``: a value in the app or system state at a dotted ``path``
   ('system.appearance.theme', 'calculator.display') compared with ``op`` to ``value``;
 - ``item``: an item of a list in the state (``collection``, e.g. 'contacts.people')
@@ -104,6 +108,23 @@ class FileContent(_Spec):
             )
 
 
+class ArchiveCheck(_Spec):
+    kind: Literal["archive"]
+    path: str
+    contains: list[str] = Field(min_length=1)
+    not_contains: list[str] | None = None
+    only: bool = False
+    match: Literal["normalized", "exact"] = "normalized"
+    _path = field_validator("path")(_check_file_path)
+
+    @field_validator("contains", "not_contains", mode="before")
+    @classmethod
+    def _one_or_many(cls, value: Any) -> Any:
+        if value is None:
+            return None
+        return [_text(v) for v in (value if isinstance(value, list) else [value])]
+
+
 Scalar = str | int | float | bool | None
 
 
@@ -158,13 +179,31 @@ class Not(_Spec):
 
 
 CheckerSpec = Annotated[
-    FileExists | FileAbsent | FileContent | StateCheck | ItemCheck | AllOf | AnyOf | Not,
+    FileExists
+    | FileAbsent
+    | FileContent
+    | ArchiveCheck
+    | StateCheck
+    | ItemCheck
+    | AllOf
+    | AnyOf
+    | Not,
     Field(discriminator="kind"),
 ]
 for _model in (AllOf, AnyOf, Not):
     _model.model_rebuild()
 
-CHECKER_KINDS = ("file_exists", "file_absent", "file_content", "state", "item", "all", "any", "not")
+CHECKER_KINDS = (
+    "file_exists",
+    "file_absent",
+    "file_content",
+    "archive",
+    "state",
+    "item",
+    "all",
+    "any",
+    "not",
+)
 _ADAPTER: TypeAdapter[Any] = TypeAdapter(CheckerSpec)
 
 

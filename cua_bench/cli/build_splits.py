@@ -14,6 +14,7 @@ from cua_bench.cli.options import (
     seed_option,
     skip_bad_option,
 )
+from cua_bench.cli.split_pins import pins_options, resolve_pins_option
 
 
 def _parse_imports(
@@ -73,6 +74,7 @@ def _parse_imports(
     help="RL split the imported tasks join.",
 )
 @skip_bad_option
+@pins_options
 @click.option("--overwrite", is_flag=True, help="Replace OUT if it exists.")
 def build_splits(
     out: Path,
@@ -85,6 +87,8 @@ def build_splits(
     imports: tuple[tuple[str, Path], ...],
     import_split: str,
     skip_bad: bool,
+    pins_path: Path | None,
+    no_pins: bool,
     overwrite: bool,
 ) -> None:
     """Generate every task, assign 20/20/20 splits per app, and write a DatasetDict.
@@ -97,16 +101,23 @@ def build_splits(
     release them, from a local path) join the RL pool, deduplicated by normalized
     instruction; the card gives per-source counts and licences.
 
+    The catalog's split pin table (split_pins.yaml, written by cua-bench tasks
+    pin-splits) gives each task of a revised template the split of the task it
+    replaces, so unchanged tasks keep their split across generator versions; --pins
+    names another table, --no-pins uses none.
+
     \b
     Examples:
       cua-bench build-splits --out out/tasks
       cua-bench build-splits --out out/mac --os macos --apps notes,calendar --seed 1
       cua-bench build-splits --out out/tpl --holdout templates --overwrite
+      cua-bench build-splits --out out/raw --no-pins
       cua-bench build-splits --out out/rl --import omniact=~/data/omniact \\
           --import gui-world=~/data/GUI-World --import guide=~/data/GUIDE --skip-bad
     """
     from cua_bench.splits import build_splits as build
 
+    pins = resolve_pins_option(pins_path, no_pins)
     cat = load_catalog_from(catalog)
     result = build(
         out,
@@ -120,9 +131,16 @@ def build_splits(
         imports=imports,
         import_split=import_split,
         skip_bad=skip_bad,
+        pins=pins,
     )
     counts = ", ".join(f"{s}: {n}" for s, n in result.counts.items())
     click.echo(f"wrote {len(result.tasks)} tasks ({counts}) to {result.out_dir}")
+    used = result.info.get("split_pins")
+    if used:
+        click.echo(
+            f"  split pins: {used['pinned']} logical tasks take the split of the generator "
+            f"{used['base_generator_version']} task they replace ({used['file']})"
+        )
     for source, stats in (result.info.get("imports") or {}).items():
         click.echo(
             f"  {source}: {stats['kept']} imported of {stats['rows_read']} rows "

@@ -83,6 +83,14 @@ from cua_bench.errors import CuaBenchError
     default=None,
     help="Use only the first N tasks (after filters).",
 )
+@click.option(
+    "--judgeability",
+    "judgeability_path",
+    type=click.Path(path_type=Path, dir_okay=False),
+    default=None,
+    help="Table written by `cua-bench tasks judgeability`: episodes take success_visible "
+    "from it (by task and look); tasks it lacks are computed by the environment.",
+)
 @click.option("--width", type=click.IntRange(640, 7680), default=1280, show_default=True)
 @click.option("--height", type=click.IntRange(400, 4320), default=800, show_default=True)
 @os_option
@@ -103,6 +111,7 @@ def rollout(
     retry_errors: bool,
     worker_timeout: float,
     limit: int | None,
+    judgeability_path: Path | None,
     width: int,
     height: int,
     oses: tuple[str, ...],
@@ -113,17 +122,21 @@ def rollout(
     """Run episodes of a policy on a task split and log every step.
 
     Tasks of apps the environment does not support are skipped (and counted);
-    `cua-bench tasks list --env sim` shows which apps sim-v0 supports.
+    `cua-bench tasks list --env sim` shows which apps sim-v0 supports. Every episode
+    records success_visible (whether its task's success shows on the final frame),
+    from --judgeability or computed once per task and look.
 
     \b
     Examples:
       cua-bench rollout --tasks out/tasks --split calibration --env sim --policy oracle \\
         --epsilon 0.3 --episodes-per-task 1 --max-steps 15 --workers 2 --out logs/calib
       cua-bench rollout --tasks out/tasks --policy near-miss --apps text_editor --out logs/nm
+      cua-bench rollout --tasks out/tasks --judgeability out/judgeability.parquet --out logs/o
     """
-    from cua_bench.envs.registry import resolve_env, supported_apps
+    from cua_bench.envs.registry import env_id, resolve_env, supported_apps
     from cua_bench.logs import UnverifiedLogWarning
     from cua_bench.rollout import EpisodeSummary, RolloutConfig, run_rollout
+    from cua_bench.rollout.judgeability import read_judgeability
     from cua_bench.splits import read_tasks
 
     # the run's notices report an unverified (pre-checksum) log once, as a warning line
@@ -145,6 +158,16 @@ def rollout(
         )
     if skipped:
         click.echo(f"skipping {skipped} task(s) of apps {env_name} does not support", err=True)
+    judgeability = {}
+    if judgeability_path is not None:
+        judgeability = read_judgeability(judgeability_path, env_id(env_name))
+        known = {task_id for task_id, _look in judgeability}
+        found = sum(t.task_id in known for t in runnable)
+        click.echo(
+            f"--judgeability {judgeability_path}: {found} of {len(runnable)} task(s) in the "
+            "table; the others are computed",
+            err=True,
+        )
     config = RolloutConfig(
         out=str(out),
         env=env_name,
@@ -152,6 +175,7 @@ def rollout(
         policy=policy,
         epsilon=epsilon,
         max_steps=max_steps,
+        judgeability=judgeability,
     )
     counts = {"done": 0, "success": 0}
     with Progress(

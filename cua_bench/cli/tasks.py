@@ -31,6 +31,7 @@ def tasks() -> None:
       cua-bench tasks show text_editor
       cua-bench tasks validate
       cua-bench tasks judgeability --env sim --out out/judgeability.parquet
+      cua-bench tasks pin-splits
     """
 
 
@@ -163,7 +164,10 @@ def validate_cmd(catalog: Path | None, apps: tuple[str, ...] | None, seed: int) 
 
     Checks every rule tasks must pass: 60 tasks per app and OS, at least 15 templates
     per app, at most 6 tasks per template, distinct instructions, no unfilled
-    placeholder, valid checkers and setups, and the OS wording lint.
+    placeholder, valid checkers and setups, the OS wording lint, archive checkers that
+    look inside the archive, "leave the rest as it is" instructions whose checker checks
+    the rest, phrasings that do not contradict "cannot edit", and menu paths quoted by
+    the simulated apps' instructions that exist in the simulated menus.
 
     \b
     Example:
@@ -174,6 +178,9 @@ def validate_cmd(catalog: Path | None, apps: tuple[str, ...] | None, seed: int) 
     cat = load_catalog_from(catalog)
     generated = generate_detailed(cat, seed=seed, apps=apps)
     problems = check_generated(cat, generated, full=apps is None)
+    from cua_bench.envs.sim.menu_lint import lint_menu_paths  # runs the simulated desktop
+
+    problems += lint_menu_paths(g.task for g in generated)
     per_os = Counter(g.task.os for g in generated)
     checkable = sum(g.task.checker is not None for g in generated)
     click.echo(
@@ -207,6 +214,19 @@ def validate_cmd(catalog: Path | None, apps: tuple[str, ...] | None, seed: int) 
     help="Parquet file to write (TaskJudgeability rows).",
 )
 @click.option("--overwrite", is_flag=True, help="Replace --out if it exists.")
+@click.option(
+    "--near-misses/--no-near-misses",
+    default=True,
+    show_default=True,
+    help="Also try every near-miss mode and list the honest and the dropped ones.",
+)
+@click.option(
+    "--max-steps",
+    default=40,
+    show_default=True,
+    type=click.IntRange(1, 500),
+    help="Step budget of the near-miss episodes tried (as a rollout's --max-steps).",
+)
 def judgeability_cmd(
     catalog: Path | None,
     apps: tuple[str, ...] | None,
@@ -216,12 +236,18 @@ def judgeability_cmd(
     episode_seed: int,
     out: Path,
     overwrite: bool,
+    near_misses: bool,
+    max_steps: int,
 ) -> None:
-    """Compute success_visible for every task the environment supports.
+    """Compute success_visible (and the honest near misses) for every task the
+    environment supports.
 
     The oracle solves each task; the same seed is replayed without its committing
     action (the last one after which the checker turned true); success is visible when
-    the two final frames differ outside the clock and notifications.
+    the two final frames differ outside the clock and notifications. With
+    --near-misses (the default), every near-miss mode is tried too: a mode is kept when
+    it fails the checker and ends neither on the success frame nor on the start frame,
+    and dropped (with the reason) otherwise.
 
     \b
     Example:
@@ -255,21 +281,43 @@ def judgeability_cmd(
                 f"(supported: {', '.join(sorted(sim_apps))})"
             )
     todo = generate_tasks(cat, seed=seed, oses=oses, apps=apps or sorted(sim_apps))
+    from cua_bench.envs.sim.near_miss import NearMissScreen
+
     env = SimDesktopEnv()
+    screen = NearMissScreen(SimDesktopEnv(), max_steps=max_steps, catalog=cat)
     rows = []
     with Progress(transient=True) as progress:
         bar = progress.add_task("judgeability", total=len(todo))
         for task in todo:
-            rows.append(judge_task(task, episode_seed, env=env))
+            row = judge_task(task, episode_seed, env=env)
+            if near_misses:
+                screening = screen.screen(task, episode_seed, exhaustive=True)
+                row.near_misses = screening.kept()
+                row.near_misses_dropped = screening.dropped()
+            rows.append(row)
             progress.advance(bar)
     buffer = io.BytesIO()
     pq.write_table(to_table(rows, TaskJudgeability), buffer, **PARQUET_OPTIONS)
     atomic_write_bytes(out, buffer.getvalue())
     counts = Counter((r.app, r.success_visible) for r in rows)
+    without = Counter(r.app for r in rows if not r.near_misses)
     for app in sorted({r.app for r in rows}):
         vis, hidden, unsolved = (counts[app, v] for v in (True, False, None))
-        click.echo(
+        line = (
             f"{app}: success visible on {vis} of {vis + hidden + unsolved} tasks"
             f" ({hidden} not visible, {unsolved} not solved by the oracle)"
         )
+        if near_misses:
+            line += f"; {without[app]} with no honest near miss"
+        click.echo(line)
     click.echo(f"wrote {len(rows)} rows to {out}")
+
+
+def _register() -> None:
+    from cua_bench.cli.split_pins import pin_splits_cmd, snapshot_cmd
+
+    tasks.add_command(pin_splits_cmd)
+    tasks.add_command(snapshot_cmd)
+
+
+_register()

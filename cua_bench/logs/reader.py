@@ -34,6 +34,7 @@ SUMMARY_EPISODE_FIELDS = (
     "num_steps",
     "outcome",
     "success",
+    "success_visible",
 )
 
 _VERDICT_ITEM = pa.struct(
@@ -189,8 +190,8 @@ class LogReader:
     # ---------------------------------------------------------------- summaries
 
     def summaries(self, *, with_screenshot: bool = True) -> pa.Table:
-        """One row per episode: task and outcome fields, ground truth, the final
-        screenshot (PNG bytes) and the episode's verdicts and labels as lists.
+        """One row per episode: task and outcome fields, ground truth (and whether it
+        can show on the final frame: success_visible), the final screenshot (PNG bytes) and the episode's verdicts and labels as lists.
 
         Reads only the episodes, verdicts and labels tables: never a step.
         """

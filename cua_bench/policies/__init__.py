@@ -5,20 +5,23 @@ from __future__ import annotations
 from typing import Any
 
 from cua_bench.policies.base import Policy, PolicyOutput
-from cua_bench.policies.scripted import NearMissPolicy, OraclePolicy, RandomPolicy, perturb_task
+from cua_bench.policies.scripted import NearMissPolicy, OraclePolicy, RandomPolicy
 from cua_bench.policies.text import TextPolicy, replay
+from cua_bench.tasks.perturb import perturb_task
 
 POLICIES = ("oracle", "random", "near-miss")
 
 
-def make_policy(name: str, *, epsilon: float = 0.0, **_: Any) -> Policy:
+def make_policy(
+    name: str, *, epsilon: float = 0.0, max_steps: int | None = None, **_: Any
+) -> Policy:
     """A policy by its CLI name."""
     if name == "oracle":
         return OraclePolicy(epsilon=epsilon)
     if name == "random":
         return RandomPolicy()
     if name == "near-miss":
-        return NearMissPolicy()
+        return NearMissPolicy(max_steps=max_steps)
     raise ValueError(f"unknown policy {name!r}; choose from {', '.join(POLICIES)}")
 
 

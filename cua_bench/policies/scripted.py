@@ -5,8 +5,10 @@
   instead; the oracle then carries on from wherever that left the screen, re-planning
   when its plan no longer fits, so episodes end solved, half done or failed.
 - ``near-miss``: the oracle with one plausible mistake: a wrong value (another value
-  of one of the task's slots, from its template's pool), the final confirmation left
-  out (not saved, not sent, OK not pressed), or the right value in the wrong place.
+  of one of the task's slots that exists on the desktop), the final confirmation left
+  out (not saved, not sent, OK not pressed), or the right value in the wrong place;
+  only mistakes that fail without looking like the success or like the start screen
+  (see ``cua_bench/envs/sim/near_miss.py``).
 - ``random``: uniform random actions (a floor for success rates).
 """
 
@@ -95,83 +97,49 @@ class OraclePolicy:
                 self._plan = self._new_plan(self._task)
 
 
-class NearMissPolicy(OraclePolicy):
-    """The oracle with one plausible mistake, chosen per episode from the seed."""
+class NearMissPolicy:
+    """The oracle with one plausible, honest mistake, chosen per episode from the seed.
 
-    def __init__(self, catalog: Any = None) -> None:
-        super().__init__()
+    Before the episode, every mode is tried on a scratch desktop set up like the
+    episode's (:mod:`cua_bench.envs.sim.near_miss`); the first honest one (fails, and
+    ends neither on the success frame nor on the start frame) is replayed action for
+    action. When no mode is honest for this task and seed, the policy gives up at once
+    (``fail``) and records ``mistake: null``: such an episode is not a near miss.
+    """
+
+    def __init__(self, catalog: Any = None, max_steps: int | None = None) -> None:
         self.policy_id = "near-miss"
-        self.config = {}
+        self.config: dict[str, Any] = {}
         self._catalog = catalog
+        self.max_steps = max_steps
         self.chosen: str | None = None
+        self.screening: Any = None
+        self._plan: Iterator[Action] = iter(())
+        self._screens: dict[tuple[Any, ...], Any] = {}
 
     def reset(self, task: Task, env: Any, seed: int) -> None:
-        rng = random.Random(stable_seed(seed, "near-miss", task.task_id))
-        app = env.desktop.apps[task.app]
-        options = list(app.near_misses)
-        perturbed = perturb_task(task, rng, self._catalog)
-        if perturbed is not None:
-            options.append("wrong_value")
-        self.chosen = rng.choice(options) if options else None
-        self.mistake = None if self.chosen == "wrong_value" else self.chosen
+        from cua_bench.envs.sim.near_miss import NearMissScreen
+
+        key = (env.look, env.width, env.height, env.distractors, env.max_steps)
+        if key not in self._screens:
+            self._screens[key] = NearMissScreen(
+                env, max_steps=self.max_steps, catalog=self._catalog
+            )
+        self.screening = self._screens[key].screen(task, seed)
+        trial = self.screening.chosen
+        self.chosen = trial.mode if trial is not None else None
         self.config = {"mistake": self.chosen}
-        super().reset(perturbed if self.chosen == "wrong_value" and perturbed else task, env, seed)
-        self._task = perturbed if self.chosen == "wrong_value" and perturbed else task
+        if trial is not None and trial.detail:
+            self.config["detail"] = trial.detail
+        if trial is None:
+            self.config["detail"] = self.screening.detail
+        self._plan = iter(trial.actions if trial is not None else ())
 
-
-def perturb_task(task: Task, rng: random.Random, catalog: Any = None) -> Task | None:
-    """The task with one visible slot set to another value of its pool (derived slots
-    recomputed), or None when the task has no template to draw from."""
-    if task.template_id is None or task.source != "cua-bench":
-        return None
-    from cua_bench.resources import default_catalog_dir
-    from cua_bench.tasks import load_catalog
-    from cua_bench.tasks.generate import resolve_values, slot_domain, values_valid
-    from cua_bench.tasks.render import resolve_os
-
-    cat = catalog or _cached_catalog(str(default_catalog_dir()), load_catalog)
-    app = cat.app(task.app)
-    template = app.template(task.template_id)
-    slots = [
-        n
-        for n, s in template.slots.items()
-        if s.sampled and not s.hidden and len(slot_domain(s, app.pools)) > 1
-    ]
-    rng.shuffle(slots)
-    for name in slots:
-        domain = slot_domain(template.slots[name], app.pools)
-        current = task.params.get(name)
-        choices = [v for v in domain if resolve_os(v, task.os) != current]
-        rng.shuffle(choices)
-        for value in choices:
-            values = {
-                n: _original_value(template, app.pools, n, task)
-                for n, s in template.slots.items()
-                if s.sampled
-            }
-            values[name] = value
-            if not values_valid(template, values):
-                continue
-            params = resolve_values(template, values, task.os)
-            return task.model_copy(update={"params": params})
-    return None
-
-
-def _original_value(template: Any, pools: dict[str, list[Any]], name: str, task: Task) -> Any:
-    """The unresolved (per-OS) pool value whose resolution is the task's param."""
-    from cua_bench.tasks.generate import slot_domain
-    from cua_bench.tasks.render import resolve_os
-
-    for value in slot_domain(template.slots[name], pools):
-        if resolve_os(value, task.os) == task.params.get(name):
-            return value
-    return task.params.get(name)
-
-
-_CATALOGS: dict[str, Any] = {}
-
-
-def _cached_catalog(path: str, loader: Any) -> Any:
-    if path not in _CATALOGS:
-        _CATALOGS[path] = loader(path)
-    return _CATALOGS[path]
+    def act(self, observation: dict[str, Any]) -> PolicyOutput:
+        try:
+            return PolicyOutput(next(self._plan))
+        except StopIteration:
+            if self.chosen is None:
+                why = self.screening.detail if self.screening else "not reset"
+                return PolicyOutput(Action(kind="fail", text=f"no near miss: {why}"))
+            return PolicyOutput(Action(kind="finished"))

@@ -1,6 +1,7 @@
 """Rollouts: episodes of a policy in an environment, written to trajectory logs."""
 
 from cua_bench.rollout.episode import EpisodeInterrupted, png_bytes, run_episode
+from cua_bench.rollout.judgeability import read_judgeability, success_visible_of
 from cua_bench.rollout.manifest import RunManifest, read_manifest, write_manifest
 from cua_bench.rollout.runner import (
     RolloutSummary,
@@ -27,8 +28,10 @@ __all__ = [
     "make_manifest",
     "plan",
     "png_bytes",
+    "read_judgeability",
     "read_manifest",
     "run_episode",
     "run_rollout",
+    "success_visible_of",
     "write_manifest",
 ]

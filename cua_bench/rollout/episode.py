@@ -3,7 +3,9 @@
 Every step's screenshot is the observation the action was chosen from; the episode's
 final screenshot is the observation after the last action (the frame judges see). An
 exception from the environment ends the episode as ``error`` with its message, so a run
-goes on and such episodes are never scored.
+goes on and such episodes are never scored. ``success_visible`` (does the task's success
+show on the final frame at all) comes from a judgeability table or the environment's hook,
+after the episode's clock has stopped (:mod:`cua_bench.rollout.judgeability`).
 """
 
 from __future__ import annotations
@@ -19,6 +21,7 @@ import numpy as np
 from PIL import Image
 
 from cua_bench.policies.base import Policy
+from cua_bench.rollout.judgeability import JudgeabilityTable, success_visible_of
 from cua_bench.schema import Episode, Step, Task
 
 PNG_COMPRESS_LEVEL = 1  # fast: screenshots are flat UI colours that compress well anyway
@@ -56,12 +59,14 @@ def run_episode(
     run_id: str | None = None,
     should_stop: Callable[[], bool] | None = None,
     heartbeat: Callable[[], None] | None = None,
+    judgeability: JudgeabilityTable | None = None,
 ) -> tuple[Episode, list[Step]]:
     """Run one episode and return its records (nothing is written here).
 
     ``should_stop`` is asked before every step: when it says yes the episode raises
     :class:`EpisodeInterrupted`. ``heartbeat`` is called at every step, so a supervisor
-    can tell a slow worker from a hung one.
+    can tell a slow worker from a hung one. ``judgeability`` holds precomputed
+    success_visible values by (task id, look); tasks it lacks ask the environment.
     """
     steps: list[Step] = []
     started = _now()
@@ -107,12 +112,19 @@ def run_episode(
         outcome = "error"
         error = f"{type(err).__name__}: {err}\n{traceback.format_exc(limit=4)}"
         steps = [s for s in steps if s.screenshot is not None]
+    ended = _now()
+    config = dict(getattr(env, "config", {}))
+    visible = (
+        None
+        if outcome == "error"  # the environment failed on the task: it cannot tell
+        else success_visible_of(env, task, config.get("look"), judgeability)
+    )
     episode = Episode(
         episode_id=episode_id,
         run_id=run_id,
         task=task,
         env_id=env_id,
-        env_config=getattr(env, "config", {}),
+        env_config=config,
         policy_id=policy.policy_id,
         policy_config=policy.config,
         seed=seed,
@@ -123,7 +135,8 @@ def run_episode(
         error=error,
         success=success if outcome != "error" else None,
         success_detail=detail,
+        success_visible=visible,
         started_at=started,
-        ended_at=_now(),
+        ended_at=ended,
     )
     return episode, steps

@@ -44,7 +44,9 @@ class RunManifest:
     toolkit_version: str
     """cua-bench version that wrote the run."""
     schema_version: int
-    """Record schema version of its files."""
+    """Record schema version the run started with (it fixes the run id). A resume by a
+    newer cua-bench keeps it and appends shards of its own version: every shard carries
+    its version and readers upgrade each one, so one log may hold several."""
     log_format: int
     """Shard layout version of its files."""
     legacy_episode_ids: bool = False

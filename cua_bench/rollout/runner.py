@@ -5,7 +5,9 @@ A run is fixed by its manifest (:mod:`cua_bench.rollout.manifest`): episode ids 
 skips exactly the episodes already logged and re-runs the rest with the same seeds.
 One run writes a log directory at a time (its run lock); before a resume, recovery
 finishes the shards of dead writers and sets damaged ones aside. Every worker writes
-its own log shards; readers see them all.
+its own log shards; readers see them all. A log written at an older schema version
+resumes into shards of the current one (readers upgrade each shard); a newer one is
+refused.
 """
 
 from __future__ import annotations
@@ -84,7 +86,7 @@ def make_manifest(config: RolloutConfig, seed: int) -> RunManifest:
     """The manifest of a run of ``config`` with ``seed`` (builds the env and policy
     once to record their real configurations)."""
     env = make_env(config.env, **config.env_kwargs)
-    policy = make_policy(config.policy, epsilon=config.epsilon)
+    policy = make_policy(config.policy, epsilon=config.epsilon, max_steps=config.max_steps)
     return RunManifest(
         env=config.env,
         env_id=env_id(config.env),
@@ -181,7 +183,25 @@ def _resolve_manifest(
             "this run's manifest is recorded now and its episode ids keep the <task_id>#<k> form"
         )
         return replace(manifest, legacy_episode_ids=True)
-    candidate = replace(manifest, legacy_episode_ids=existing.legacy_episode_ids)
+    if existing.schema_version > SCHEMA_VERSION:
+        raise CuaBenchError(
+            f"--resume: {out} was written with schema_version {existing.schema_version}, "
+            f"newer than the {SCHEMA_VERSION} this cua-bench writes; upgrade cua-bench to "
+            "resume it"
+        )
+    if existing.schema_version < SCHEMA_VERSION:
+        # Shards carry their own version and readers upgrade each one, so a log may mix
+        # versions; the manifest keeps the version the run started with (and its run id).
+        notices.append(
+            f"{out} was written with schema_version {existing.schema_version}: this session "
+            f"appends version {SCHEMA_VERSION} shards; the older ones are upgraded when read"
+            + (" (their episodes have success_visible null)" if existing.schema_version < 2 else "")
+        )
+    candidate = replace(
+        manifest,
+        legacy_episode_ids=existing.legacy_episode_ids,
+        schema_version=existing.schema_version,
+    )
     if existing != candidate:
         diff = "; ".join(candidate.differences(existing))
         raise CuaBenchError(

@@ -34,6 +34,9 @@ class RolloutConfig:
     epsilon: float = 0.0
     max_steps: int = 15
     run_id: str | None = None
+    judgeability: dict[tuple[str, str], bool | None] = field(default_factory=dict, repr=False)
+    """Precomputed success_visible by (task id, look) (``--judgeability``); tasks missing
+    from it are computed by the environment. Not in the manifest: it changes no step."""
 
 
 @dataclass(frozen=True)
@@ -90,7 +93,7 @@ class EpisodeWorker:
         heartbeat: Callable[[], None] | None = None,
     ) -> EpisodeSummary:
         cfg = self.config
-        policy = make_policy(cfg.policy, epsilon=cfg.epsilon)
+        policy = make_policy(cfg.policy, epsilon=cfg.epsilon, max_steps=cfg.max_steps)
         task = Task.model_validate(item.task)
         episode, steps = run_episode(
             self.env,
@@ -103,6 +106,7 @@ class EpisodeWorker:
             run_id=cfg.run_id,
             should_stop=should_stop,
             heartbeat=heartbeat,
+            judgeability=cfg.judgeability,
         )
         try:
             self.writer.write_episode(episode, steps)

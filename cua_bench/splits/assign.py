@@ -11,9 +11,10 @@ from __future__ import annotations
 
 import random
 from collections import defaultdict
-from collections.abc import Iterable
+from collections.abc import Iterable, Mapping
 from dataclasses import dataclass
 
+from cua_bench.errors import CuaBenchError
 from cua_bench.schema import SPLIT_NAMES, SplitAssignment, Task
 from cua_bench.tasks.generate import stable_seed
 
@@ -87,27 +88,60 @@ def _assign_groups(units: list[_Unit], rng: random.Random) -> dict[str, str]:
 
 
 def assign_splits(
-    tasks: Iterable[Task], *, seed: int = 0, holdout: str = "tasks"
+    tasks: Iterable[Task],
+    *,
+    seed: int = 0,
+    holdout: str = "tasks",
+    pins: Mapping[str, str] | None = None,
 ) -> dict[str, str]:
     """Map each logical task id of generated ``tasks`` to its split.
 
     Per app, independently seeded from (seed, app): the split of an app does not move
     when other apps are added, removed or filtered out, nor with the OS filter.
+
+    ``pins`` (new logical id -> the id it replaces, see :mod:`cua_bench.splits.pins`)
+    puts each pinned id in its predecessor's place before the shuffle and maps it back
+    after, so the assignment runs on the same ids as before the change: unchanged tasks
+    keep their split and a changed one takes its predecessor's. Pins whose new id is not
+    among ``tasks`` are ignored; a pin onto an id that is still a task is an error.
     """
     if holdout not in HOLDOUTS:
         raise ValueError(f"holdout must be one of {HOLDOUTS}, not {holdout!r}")
+    tasks = list(tasks)
+    keys = _pin_keys({t.logical_task_id for t in tasks}, pins or {})
     by_app: dict[str, dict[str, set[str]]] = defaultdict(lambda: defaultdict(set))
     for t in tasks:
-        key = t.template_id if holdout == "templates" else t.logical_task_id
-        by_app[t.app][key or t.logical_task_id].add(t.logical_task_id)
+        key = t.template_id if holdout == "templates" else keys[t.logical_task_id]
+        by_app[t.app][key or keys[t.logical_task_id]].add(keys[t.logical_task_id])
+    back = {key: lid for lid, key in keys.items()}
     out: dict[str, str] = {}
     for app in sorted(by_app):
         units = [_Unit(app, key, tuple(sorted(ids))) for key, ids in by_app[app].items()]
         rng = random.Random(stable_seed(seed, "split", holdout, app))
-        out.update(
-            _assign_groups(units, rng) if holdout == "templates" else _assign_random(units, rng)
-        )
+        got = _assign_groups(units, rng) if holdout == "templates" else _assign_random(units, rng)
+        out.update((back[key], split) for key, split in got.items())
     return out
+
+
+def _pin_keys(logical_ids: set[str], pins: Mapping[str, str]) -> dict[str, str]:
+    """Each logical id -> the key it is assigned under (its pin's target, or itself)."""
+    keys = {lid: pins.get(lid, lid) for lid in logical_ids}
+    owner: dict[str, str] = {}
+    for lid in sorted(logical_ids):
+        key = keys[lid]
+        if key in owner:
+            a, b = sorted((owner[key], lid))
+            if key in (a, b):
+                pinned = b if key == a else a
+                what = f"{pinned} is pinned to {key}, which is still a task of this catalog"
+            else:
+                what = f"{a} and {b} are both pinned to {key}"
+            raise CuaBenchError(
+                f"split pins: {what} (a pin must replace a task that is gone, one new task "
+                "each; regenerate the table with cua-bench tasks pin-splits)"
+            )
+        owner[key] = lid
+    return keys
 
 
 def with_splits(tasks: Iterable[Task], assignment: dict[str, str]) -> list[Task]:

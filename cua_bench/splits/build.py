@@ -38,9 +38,12 @@ from cua_bench.io import atomic_directory, atomic_write_text
 from cua_bench.schema import SCHEMA_VERSION, SPLIT_NAMES, SplitAssignment, Task, to_table
 from cua_bench.splits.assign import assign_splits, assignment_table, with_splits
 from cua_bench.splits.card import render_task_card
+from cua_bench.splits.pins import PINS_FILE, SplitPins, read_pins, relative_name
 from cua_bench.tasks import GENERATOR_VERSION, Catalog, check_generated, generate_detailed
 
 PARQUET_OPTIONS: dict[str, Any] = {"compression": "zstd", "write_statistics": True}
+CATALOG_PINS = "catalog"
+"""``pins=`` default of :func:`build_splits`: the catalog's ``split_pins.yaml`` if it has one."""
 
 
 @dataclass
@@ -54,9 +57,13 @@ class BuildResult:
 
 
 def catalog_digest(catalog: Catalog) -> str:
-    """SHA-256 over every catalog file, so a dataset names the exact catalog it came from."""
+    """SHA-256 over every catalog file, so a dataset names the exact catalog it came from.
+
+    The split pin table is not part of it (a build names its own, see ``split_pins`` in
+    the build info), so the digest stays that of the templates, pools and terms."""
     h = hashlib.sha256()
-    for path in sorted(p for p in catalog.root.rglob("*.yaml") if p.is_file()):
+    skip = catalog.root / PINS_FILE
+    for path in sorted(p for p in catalog.root.rglob("*.yaml") if p.is_file() and p != skip):
         h.update(path.relative_to(catalog.root).as_posix().encode() + b"\0")
         h.update(path.read_bytes() + b"\0")
     return h.hexdigest()
@@ -113,6 +120,7 @@ def build_splits(
     imports: Sequence[tuple[str, str | Path]] = (),
     import_split: str = "rl_train",
     skip_bad: bool = False,
+    pins: SplitPins | str | Path | None = CATALOG_PINS,
 ) -> BuildResult:
     """Generate, lint, split and write the task dataset.
 
@@ -125,6 +133,10 @@ def build_splits(
     tasks join ``import_split`` (an RL split) after deduplication by normalized
     instruction against the generated tasks and each other. ``skip_bad`` leaves bad
     records out (counted in the card) instead of failing.
+
+    ``pins`` is the split pin table (:mod:`cua_bench.splits.pins`): by default the
+    catalog's ``split_pins.yaml`` when it has one, else a path, a read table, or None for
+    none. Pinned tasks take the split of the task they replace.
     """
     from cua_bench.schema import GENERATED_OSES, RL_SPLITS
 
@@ -144,7 +156,9 @@ def build_splits(
             shown = "; ".join(str(p) for p in problems[:3])
             raise CuaBenchError(f"{len(problems)} catalog problem(s): {shown}")
     all_tasks = [g.task for g in generated]
-    assignment = assign_splits(all_tasks, seed=seed, holdout=holdout)
+    table = resolve_pins(pins, catalog.root)
+    applied = table.applied(t.logical_task_id for t in all_tasks) if table else {}
+    assignment = assign_splits(all_tasks, seed=seed, holdout=holdout, pins=applied)
     tasks = with_splits([t for t in all_tasks if t.os in oses], assignment)
     imported, import_stats = merge_imported(tasks, results, split=import_split)
     tasks += imported
@@ -157,12 +171,63 @@ def build_splits(
         "apps": sorted({t.app for t in tasks}),
         "catalog_sha256": catalog_digest(catalog),
         "sources": dict(sorted(Counter(t.source for t in tasks).items())),
+        "split_pins": _pins_info(table, applied, catalog.root),
+        "changed_templates": changed_templates(catalog, all_tasks, applied),
     }
     if results:
         info["imports"] = import_stats
         info["import_split"] = import_split
         info["importer_version"] = IMPORTER_VERSION
     return write_task_dataset(Path(out), tasks, info=info, overwrite=overwrite)
+
+
+def resolve_pins(pins: SplitPins | str | Path | None, catalog_dir: Path) -> SplitPins | None:
+    """The pin table a build uses (see :func:`build_splits`)."""
+    if pins is None or isinstance(pins, SplitPins):
+        return pins
+    if pins == CATALOG_PINS:
+        default = catalog_dir / PINS_FILE
+        return read_pins(default) if default.exists() else None
+    return read_pins(pins)
+
+
+def _pins_info(
+    table: SplitPins | None, applied: dict[str, str], catalog_dir: Path
+) -> dict[str, Any] | None:
+    if table is None:
+        return None
+    return {
+        "file": relative_name(table.path, catalog_dir) if table.path else None,
+        "sha256": table.sha256,
+        "generator_version": table.generator_version,
+        "base_generator_version": table.base_generator_version,
+        "pins": len(table.pins),
+        "pinned": len(applied),
+    }
+
+
+def changed_templates(
+    catalog: Catalog, tasks: Sequence[Task], applied: dict[str, str]
+) -> list[dict[str, Any]]:
+    """Templates of the built apps that were revised or have pinned (changed) tasks."""
+    logical = {t.logical_task_id: t for t in tasks if t.logical_task_id in applied}
+    pinned = Counter((t.app, t.template_id) for t in logical.values())
+    present = {t.app for t in tasks}
+    rows = []
+    for app in catalog.app_ids():
+        if app not in present:
+            continue
+        for t in catalog.app(app).templates:
+            if t.revision > 1 or pinned[app, t.id]:
+                rows.append(
+                    {
+                        "app": app,
+                        "template": t.id,
+                        "revision": t.revision,
+                        "pinned": pinned[app, t.id],
+                    }
+                )
+    return rows
 
 
 def _run_imports(

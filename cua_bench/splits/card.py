@@ -9,12 +9,15 @@ from __future__ import annotations
 
 from collections import Counter, defaultdict
 from collections.abc import Sequence
+from pathlib import Path
 from typing import Any
 
+import yaml
 from datasets.info import DatasetInfo, DatasetInfosDict
 from datasets.splits import SplitDict, SplitInfo
 from huggingface_hub import DatasetCard, DatasetCardData
 
+from cua_bench.errors import CuaBenchError
 from cua_bench.resources import data_cards_dir
 from cua_bench.schema import (
     GENERATED_OSES,
@@ -25,6 +28,8 @@ from cua_bench.schema import (
     to_table,
 )
 from cua_bench.tasks.generate import SOURCE as GENERATED_SOURCE
+
+CHANGELOG_FILE = "changelog.yaml"
 
 AUTHOR_SPLIT_NAMES = {"rl_train": "learning", "rl_test": "learning", "calibration": "evaluation"}
 """Our split names -> the names in the authors' data sheet (Sumyk & Kosovan 2026)."""
@@ -143,6 +148,49 @@ def _import_rows(info: dict[str, Any]) -> list[dict[str, Any]]:
     return rows
 
 
+def read_changelog(path: Path | None = None) -> dict[str, dict[str, Any]]:
+    """``data_cards/changelog.yaml``: generator version -> {summary: [...], templates: {...}}."""
+    path = path or data_cards_dir() / CHANGELOG_FILE
+    if not path.exists():
+        return {}
+    try:
+        data = yaml.safe_load(path.read_text(encoding="utf-8")) or {}
+    except yaml.YAMLError as err:
+        raise CuaBenchError(f"{path}: invalid YAML: {err}") from None
+    if not isinstance(data, dict):
+        raise CuaBenchError(f"{path}: expected a mapping of generator version -> entry")
+    out: dict[str, dict[str, Any]] = {}
+    for version, entry in data.items():
+        where = f"{path}: version {version!r}"
+        if not isinstance(entry, dict) or set(entry) - {"summary", "templates"}:
+            raise CuaBenchError(f"{where}: expected a mapping with summary and templates")
+        summary = entry.get("summary") or []
+        templates = entry.get("templates") or {}
+        if not isinstance(summary, list) or not all(isinstance(x, str) for x in summary):
+            raise CuaBenchError(f"{where}: summary must be a list of lines")
+        if not isinstance(templates, dict) or not all(
+            isinstance(k, str) and isinstance(v, str) for k, v in templates.items()
+        ):
+            raise CuaBenchError(f"{where}: templates must map '<app>.<template>' to a line")
+        out[str(version)] = {"summary": summary, "templates": templates}
+    return out
+
+
+def _changes(info: dict[str, Any]) -> dict[str, Any] | None:
+    """The card's "What changed" section: the changelog entry and the changed templates."""
+    entry = read_changelog().get(str(info.get("generator_version")))
+    rows = info.get("changed_templates") or []
+    if entry is None and not rows:
+        return None
+    entry = entry or {"summary": [], "templates": {}}
+    notes = entry["templates"]
+    return {
+        "summary": entry["summary"],
+        "templates": [{**r, "note": notes.get(f"{r['app']}.{r['template']}", "-")} for r in rows],
+        "total": sum(r["pinned"] for r in rows),
+    }
+
+
 def render_task_card(tasks: Sequence[Task], info: dict[str, Any]) -> str:
     """The README.md of a task dataset."""
     generated = [t for t in tasks if t.source == GENERATED_SOURCE]
@@ -159,6 +207,7 @@ def render_task_card(tasks: Sequence[Task], info: dict[str, Any]) -> str:
         n_apps=len({t.app for t in generated}),
         n_checkable=sum(t.checker is not None for t in tasks),
         import_rows=_import_rows(info),
+        changes=_changes(info),
         **_tables(tasks),
     )
     return str(card)

@@ -469,7 +469,7 @@ def _check_template(
             variants = {"default": phrasing}
         for os_key, text in variants.items():
             where = f"text #{i + 1}" + (f" ({os_key})" if os_key != "default" else "")
-            used = check_names(text, where)
+            used = _through_derived(t, check_names(text, where))
             unused = sampled - used
             if unused:
                 raise ValueError(
@@ -494,6 +494,17 @@ def _check_template(
                 raise ValueError(
                     f"slot {name!r}: per-OS value {value!r} needs macos, windows, linux or default"
                 )
+
+
+def _through_derived(t: Template, used: set[str]) -> set[str]:
+    """``used`` plus the slots that used derived slots are computed from: a phrasing that
+    says ``{subject}``, derived from a ``mail`` record, mentions that record."""
+    used = set(used)
+    for name in reversed(list(t.slots)):
+        slot = t.slots[name]
+        if slot.derive is not None and name in used:
+            used |= expression_names(parse_expression(slot.derive))
+    return used
 
 
 def _domain_size(slot: Slot, pools: dict[str, list[Any]]) -> int:

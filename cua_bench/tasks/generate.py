@@ -32,7 +32,7 @@ from cua_bench.tasks.render import (
     resolve_os,
 )
 
-GENERATOR_VERSION = "1.0"
+GENERATOR_VERSION = "1.1"
 """Bump when the same catalog and seed would give different tasks."""
 
 TASKS_PER_APP = 60
@@ -174,9 +174,7 @@ def _allocate(caps: dict[str, int], total: int, rng: random.Random) -> dict[str,
     return alloc
 
 
-def logical_task_id(
-    app: str, template_id: str, values: dict[str, Any], revision: int = 1
-) -> str:
+def logical_task_id(app: str, template_id: str, values: dict[str, Any], revision: int = 1) -> str:
     key: dict[str, Any] = {"app": app, "template": template_id, "values": values}
     if revision > 1:  # revision 1 hashes as before, so unrevised templates keep their ids
         key["revision"] = revision

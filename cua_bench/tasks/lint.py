@@ -4,7 +4,12 @@ These are the rules a catalog must pass (``cua-bench tasks validate`` and the te
 them): 60 tasks per app per OS, at least 15 templates per app, at most 6 tasks of an
 app from one template, 60 distinct instructions per app and OS (after normalizing case
 and whitespace), masked instructions that only coincide within one template phrasing,
-no unfilled placeholder, and the OS-wording rules of ``tasks/wording_lint.yaml``.
+no unfilled placeholder, the OS-wording rules of ``tasks/wording_lint.yaml``, the
+record-coherence rules of ``tasks/coherence_lint.yaml``
+(:mod:`cua_bench.tasks.coherence_lint`), and the checker and phrasing rules of
+:mod:`cua_bench.tasks.checker_lint` (archive contents, "leave the rest as it is",
+"cannot edit", a slot the instruction names that nothing checks). The menu-path rule needs the simulated
+desktop and lives in :mod:`cua_bench.envs.sim.menu_lint`.
 """
 
 from __future__ import annotations
@@ -12,36 +17,16 @@ from __future__ import annotations
 import re
 from collections import Counter, defaultdict
 from collections.abc import Sequence
-from dataclasses import dataclass
 
 from cua_bench.tasks.catalog import MAX_PER_TEMPLATE, Catalog
+from cua_bench.tasks.checker_lint import lint_checkers, lint_slot_use
+from cua_bench.tasks.coherence_lint import lint_coherence
 from cua_bench.tasks.generate import TASKS_PER_APP, GeneratedTask
+from cua_bench.tasks.problem import Problem
 
 MIN_TEMPLATES = 15
 PAPER_APPS = 42
 _UNFILLED = re.compile(r"\{[^{}]*\}|[{}]")
-
-
-@dataclass(frozen=True)
-class Problem:
-    """One rule a generated catalog breaks."""
-
-    rule: str
-    app: str
-    message: str
-    os: str | None = None
-    template: str | None = None
-    task_id: str | None = None
-
-    def __str__(self) -> str:
-        where = [f"app {self.app!r}"]
-        if self.template:
-            where.append(f"template {self.template!r}")
-        if self.os:
-            where.append(self.os)
-        if self.task_id:
-            where.append(self.task_id)
-        return f"[{self.rule}] {', '.join(where)}: {self.message}"
 
 
 def normalize_instruction(text: str) -> str:
@@ -151,6 +136,13 @@ def check_generated(
                 )
             masked_owner.setdefault(mkey, owner)
     problems.extend(lint_wording(catalog, generated))
+    problems.extend(lint_coherence(catalog, check_names=full))
+    problems.extend(lint_slot_use(catalog))
+    for rule, g, message in lint_checkers(generated):
+        t = g.task
+        problems.append(
+            Problem(rule, t.app, message, os=t.os, template=t.template_id, task_id=t.task_id)
+        )
     if full and len(catalog.app_ids()) != PAPER_APPS:
         problems.append(
             Problem(

@@ -9,7 +9,9 @@
 #                               password: str or null}: every archive file on disk. format is
 #                               the archive type by its extension (zip, 7z, tar, tar.gz,
 #                               tar.xz, cpgz, cpio); entries are the member paths inside it,
-#                               relative to the archive root ('website/index.html'); password
+#                               relative to the archive root ('website/index.html'; the files
+#                               of a compressed folder sit under its name, 'Receipts/a.txt';
+#                               folder entries are not listed); password
 #                               is the one it is encrypted with (null: none). Creating,
 #                               editing, moving or renaming an archive updates its item.
 app: archive_manager
@@ -95,6 +97,7 @@ templates:
           where: {path: "~/Desktop/{name}.zip", format: zip, entries: ["{files.0}", "{files.1}"]}
 
   - id: compress_folder_dated
+    revision: 2
     text:
       - 'Compress the {folder} folder in Documents into a ZIP file named "{folder} {date.iso}.zip", saved in Documents.'
       - 'Before I reorganize it, make a dated ZIP backup of Documents/{folder} called "{folder} {date.iso}.zip" next to the folder, using {app}.'
@@ -107,10 +110,12 @@ templates:
     checker:
       kind: all
       checks:
-        - {kind: item, collection: archive_manager.archives, where: {path: "~/Documents/{folder} {date.iso}.zip", format: zip}}
+        - {kind: item, collection: archive_manager.archives, where: {path: "~/Documents/{folder} {date.iso}.zip", format: zip, entries: ["{folder}/summary.txt", "{folder}/notes.txt"]}}
         - {kind: file_exists, path: "~/Documents/{folder}/summary.txt"}
+        - {kind: file_exists, path: "~/Documents/{folder}/notes.txt"}
 
   - id: compress_folder_format
+    revision: 2
     text:
       - 'Compress the {folder} folder in Documents as a {fmt.label} archive named {folder}.{fmt.ext}, saved next to the folder.'
       - macos: 'In Archive Utility''s settings, set the archive format to {fmt.label}, then use File > Create Archive on the {folder} folder in Documents so you get {folder}.{fmt.ext} there.'
@@ -124,7 +129,7 @@ templates:
     checker:
       kind: item
       collection: archive_manager.archives
-      where: {path: "~/Documents/{folder}.{fmt.ext}", format: "{fmt.ext}"}
+      where: {path: "~/Documents/{folder}.{fmt.ext}", format: "{fmt.ext}", entries: ["{folder}/summary.txt"]}
     # The formats offered differ by app: Archive Utility makes ZIP, cpgz and cpio;
     # 7-Zip makes 7z, zip and tar; Archive Manager makes tar.xz, 7z, tar.gz and more.
 
@@ -279,12 +284,13 @@ templates:
         - {kind: file_absent, path: "~/{m.dest}/{m.others.1}"}
 
   - id: add_file_to_archive
+    revision: 2
     text:
-      - 'Add {new} from Documents to the existing archive {a.file}, which is also in Documents, keeping what is already inside it.'
-      - macos: 'Update Documents/{a.file} so it also holds {new} from Documents. Archive Utility cannot edit archives, so expand it, add the file, and re-create {a.file} with all four files at its top level.'
+      - 'The archive {a.file} in Documents should also contain {new} from Documents, next to the files already inside it.'
+      - macos: 'Documents/{a.file} needs {new} (also in Documents) inside it too. Archive Utility cannot edit archives, so expand it and re-create {a.file} from its three files plus {new}, all at its top level.'
         windows: 'Open {a.file} from Documents in 7-Zip and add {new} (also in Documents) to it.'
         linux: 'Open {a.file} from Documents in Archive Manager and add {new} (also in Documents) to it.'
-      - 'I forgot to include {new} in {a.file}. Both are in my Documents folder; update the archive with {app} so it has that file too.'
+      - 'I forgot to include {new} in {a.file}. Both are in my Documents folder; use {app} so the archive ends up with that file too.'
     slots:
       a: {pool: am_archives}
       new: {values: [README.txt, cover-note.txt, checklist.pdf, contact-sheet.pdf]}

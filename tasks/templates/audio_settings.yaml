@@ -118,6 +118,7 @@ templates:
     checker: {kind: state, path: system.sound.output_device, value: "{builtin}", match: exact}
 
   - id: device_output_volume
+    revision: 2
     text:
       - macos: 'In Audio MIDI Setup, select {dev} and on its Output tab set the Master volume to {frac:.2f} ({level}%).'
         windows: 'In Sound settings, open the properties of {dev} and set its volume to {level}.'
@@ -128,12 +129,16 @@ templates:
       dev: {pool: audio_outputs}
       level: {pool: device_levels}
       frac: {derive: "level / 100"}
+      other: {pool: audio_outputs, hidden: true}
+    distinct: [[dev, other]]
     setup:
       - {op: item, collection: system.sound.devices, value: {name: "{dev}", kind: output, volume: 50, muted: false, left_volume: 50, right_volume: 50}}
+      - {op: item, collection: system.sound.devices, value: {name: "{other}", kind: output, volume: 35, muted: false, left_volume: 35, right_volume: 35}}
     checker:
-      kind: item
-      collection: system.sound.devices
-      where: {name: "{dev}", kind: output, volume: {op: approx, value: "{level}", tolerance: 3}}
+      kind: all
+      checks:
+        - {kind: item, collection: system.sound.devices, where: {name: "{dev}", kind: output, volume: {op: approx, value: "{level}", tolerance: 3}}}
+        - {kind: item, collection: system.sound.devices, where: {name: "{other}", kind: output, volume: 35, muted: false}}
 
   - id: mic_input_level
     text:
@@ -154,6 +159,7 @@ templates:
       where: {name: "{mic}", kind: input, volume: {op: approx, value: "{level}", tolerance: 3}}
 
   - id: mute_output_device
+    revision: 2
     text:
       - macos: 'In Audio MIDI Setup, select {dev}, and on its Output tab tick Mute.'
         windows: 'Mute {dev} from its device page in Sound settings.'
@@ -165,9 +171,10 @@ templates:
     setup:
       - {op: item, collection: system.sound.devices, value: {name: "{dev}", kind: output, volume: "{level}", muted: false}}
     checker:
-      kind: item
-      collection: system.sound.devices
-      where: {name: "{dev}", kind: output, muted: true, volume: "{level}"}
+      kind: all
+      checks:
+        - {kind: item, collection: system.sound.devices, where: {name: "{dev}", kind: output, muted: true}}
+        - {kind: item, collection: system.sound.devices, where: {name: "{dev}", kind: output, volume: "{level}"}}
 
   - id: mute_microphone
     text:

@@ -62,7 +62,14 @@ pools:
     - [budget-old.xlsx, flyer-v1.png]
     - [notes-2025.txt, song-demo.mp3]
     - [Untitled.docx, screenshot-login.png]
-  fm_deep_folders: [Archive/2025/Misc, Old Projects/Website/assets, Client Work/Contoso/Drafts, School/Semester 2/Handouts, Budget/Quarterly/Q3]
+  fm_lost_files:  # a file and the deep Documents subfolder it fits in
+    - {file: invoice-0877.pdf, deep: Archive/2025/Misc}
+    - {file: website-style-guide.pdf, deep: Old Projects/Website/assets}
+    - {file: contoso-mockups.pdf, deep: Client Work/Contoso/Drafts}
+    - {file: contoso-proposal-v1.pdf, deep: Client Work/Contoso/Drafts}
+    - {file: biology-handout.pdf, deep: School/Semester 2/Handouts}
+    - {file: history-reading-list.pdf, deep: School/Semester 2/Handouts}
+    - {file: q3-budget-summary.pdf, deep: Budget/Quarterly/Q3}
   fm_views:
     - folder: Documents
       view: {macos: {label: List, key: list, start: icons}, windows: {label: Details, key: details, start: large_icons}, linux: {label: List, key: list, start: grid}}
@@ -151,13 +158,15 @@ templates:
         - {kind: file_absent, path: "~/{r.folder}/{r.old}"}
 
   - id: move_file
+    revision: 2
     text:
       - 'Move {file} from Downloads into the "{dest}" folder in Documents.'
       - '{file} is sitting in my Downloads folder. Put it in Documents/{dest} instead; move it, don''t copy it.'
       - 'Use {app} to drag {file} out of Downloads and drop it into the {dest} folder inside Documents.'
     slots:
-      file: {pool: pdf_files}
-      dest: {pool: work_folders}
+      doc: {pool: filed_documents}
+      file: {derive: doc.file}
+      dest: {derive: doc.folder}
     setup:
       - {op: folder, path: "~/Documents/{dest}"}
       - {op: file, path: "~/Downloads/{file}", content: "contents of {file}"}
@@ -286,6 +295,7 @@ templates:
         - {kind: file_absent, path: "~/Desktop/{junk.1}"}
 
   - id: compress_folder
+    revision: 2
     text:
       - 'Compress the "{folder}" folder in Documents into {folder}.zip, next to the folder.'
       - 'I need to email my whole {folder} folder from Documents. Zip it up into {folder}.zip with {app}, and keep the original folder.'
@@ -300,8 +310,9 @@ templates:
     checker:
       kind: all
       checks:
-        - {kind: file_exists, path: "~/Documents/{folder}.zip"}
+        - {kind: archive, path: "~/Documents/{folder}.zip", contains: ["{folder}/summary.txt", "{folder}/notes.txt"], only: true}
         - {kind: file_exists, path: "~/Documents/{folder}/summary.txt"}
+        - {kind: file_exists, path: "~/Documents/{folder}/notes.txt"}
 
   - id: change_view
     text:
@@ -400,14 +411,16 @@ templates:
     checker: {kind: state, path: "system.default_apps.{d.ext}", value: "{d.id}"}
 
   - id: find_and_move
+    revision: 2
     text:
       - 'I saved {file} somewhere inside Documents and can''t find it. Search for it in {app} and move it to the {dest} folder.'
       - 'Use the search in {app} to locate {file}, which is buried in a subfolder of Documents, then move it to my {dest} folder.'
       - 'Find {file} (it is somewhere under Documents) and put it in the {dest} folder; moving it is fine.'
     slots:
-      file: {pool: pdf_files}
+      lost: {pool: fm_lost_files}
+      file: {derive: lost.file}
       dest: {values: [Desktop, Downloads]}
-      deep: {pool: fm_deep_folders, hidden: true}
+      deep: {derive: lost.deep}
     setup:
       - {op: file, path: "~/Documents/{deep}/{file}", content: "contents of {file}"}
     checker:

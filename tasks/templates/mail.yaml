@@ -20,13 +20,6 @@ app: mail
 
 pools:
   mail_folders: [Receipts, Travel, Projects, Family, Clients, Newsletters]
-  mail_replies:
-    - Thanks, that works for me.
-    - Sounds good, see you then.
-    - Got it, I will send the numbers tomorrow.
-    - Thank you, I will take a look this afternoon.
-    - Friday is fine with me.
-    - Great news, congratulations!
   mail_signatures:
     - "Best regards, Alex Morgan"
     - "Cheers, Alex"
@@ -48,6 +41,7 @@ pools:
 
 templates:
   - id: compose_send
+    revision: 2
     text:
       - 'Send an email to {person.name} at {person.email} with the subject "{subject}" and this text: "{sentence}"'
       - macos: 'Press Command-N in Mail, write to {person.email} with the subject "{subject}", type "{sentence}" as the message and send it.'
@@ -56,8 +50,9 @@ templates:
       - 'Can you email {person.first} ({person.email}) for me? Subject: "{subject}". Message: "{sentence}"'
     slots:
       person: {pool: people}
-      subject: {pool: email_subjects}
-      sentence: {pool: sentences}
+      mail: {pool: mails}
+      subject: {derive: mail.subject}
+      sentence: {derive: mail.body}
     checker:
       kind: item
       collection: mail.sent
@@ -67,14 +62,16 @@ templates:
         body: {op: contains, value: "{sentence}"}
 
   - id: send_with_cc
+    revision: 2
     text:
-      - 'Email {to.name} ({to.email}) with the subject "{subject}" and copy {cc.name} ({cc.email}) on it. The message can just say "{note}".'
+      - 'Email {to.name} ({to.email}) with the subject "{subject}" and copy {cc.name} ({cc.email}) on it. The message can just say "{note}"'
       - 'Write to {to.email} about "{subject}" (use that as the subject), put {cc.email} in the Cc field, say "{note}" and send it.'
     slots:
       to: {pool: people}
       cc: {pool: people}
-      subject: {pool: email_subjects}
-      note: {pool: short_notes}
+      mail: {pool: mails}
+      subject: {derive: mail.subject}
+      note: {derive: mail.body}
     distinct: [[to, cc]]
     checker:
       kind: item
@@ -85,13 +82,15 @@ templates:
         subject: "{subject}"
 
   - id: save_draft
+    revision: 2
     text:
       - 'Start an email to {person.email} with the subject "{subject}" and the text "{note}", but don''t send it yet: save it as a draft.'
       - 'I''m not ready to send this. Put together a draft to {person.name} ({person.email}) titled "{subject}" that says "{note}", and leave it in Drafts.'
     slots:
       person: {pool: people}
-      subject: {pool: email_subjects}
-      note: {pool: short_notes}
+      mail: {pool: mails}
+      subject: {derive: mail.subject}
+      note: {derive: mail.body}
     checker:
       kind: all
       checks:
@@ -101,6 +100,7 @@ templates:
         - {kind: item, collection: mail.sent, where: {subject: {op: contains, value: "{subject}"}}, present: false}
 
   - id: reply
+    revision: 2
     text:
       - 'Reply to {person.name}''s email "{subject}" with "{reply}"'
       - macos: 'Select the message from {person.first} about "{subject}" in Mail, press Command-R and answer "{reply}", then send.'
@@ -108,9 +108,10 @@ templates:
         linux: 'Open {person.first}''s message "{subject}" in Thunderbird, click Reply, write "{reply}" and send it.'
     slots:
       person: {pool: people}
-      subject: {pool: email_subjects}
-      reply: {pool: mail_replies}
-      body: {pool: sentences, hidden: true}
+      mail: {pool: mails}
+      subject: {derive: mail.subject}
+      reply: {derive: mail.reply}
+      body: {derive: mail.body}
     setup:
       - op: item
         collection: mail.inbox
@@ -124,19 +125,21 @@ templates:
         body: {op: contains, value: "{reply}"}
 
   - id: reply_all
+    revision: 2
     text:
       - 'Use Reply All on "{subject}" from {sender.name} so that {other.first} gets the answer too. Write "{reply}"'
       - '{sender.first} sent "{subject}" to me and {other.name}. Answer everyone on that thread with "{reply}"'
     slots:
       sender: {pool: people}
       other: {pool: people}
-      subject: {pool: email_subjects}
-      reply: {pool: mail_replies}
+      mail: {pool: mails}
+      subject: {derive: mail.subject}
+      reply: {derive: mail.reply}
     distinct: [[sender, other]]
     setup:
       - op: item
         collection: mail.inbox
-        value: {from: "{sender.email}", to: [alex@example.com, "{other.email}"], cc: [], subject: "{subject}", body: "See the details below.", attachments: [], read: false, flagged: false, folder: Inbox}
+        value: {from: "{sender.email}", to: [alex@example.com, "{other.email}"], cc: [], subject: "{subject}", body: "{mail.body}", attachments: [], read: false, flagged: false, folder: Inbox}
     checker:
       kind: all
       checks:
@@ -149,6 +152,7 @@ templates:
             - {kind: item, collection: mail.sent, where: {cc: {op: contains, value: "{other.email}"}, subject: {op: contains, value: "{subject}"}}}
 
   - id: forward
+    revision: 2
     text:
       - 'Forward the email "{subject}" from {sender.name} to {to.name} at {to.email}.'
       - macos: 'In Mail, select "{subject}" from {sender.first}, press Shift-Command-F and send it on to {to.email}.'
@@ -157,12 +161,13 @@ templates:
     slots:
       sender: {pool: people}
       to: {pool: people}
-      subject: {pool: email_subjects}
+      mail: {pool: mails}
+      subject: {derive: mail.subject}
     distinct: [[sender, to]]
     setup:
       - op: item
         collection: mail.inbox
-        value: {from: "{sender.email}", to: [alex@example.com], cc: [], subject: "{subject}", body: "Details are in the message below.", attachments: [], read: true, flagged: false, folder: Inbox}
+        value: {from: "{sender.email}", to: [alex@example.com], cc: [], subject: "{subject}", body: "{mail.body}", attachments: [], read: true, flagged: false, folder: Inbox}
     checker:
       kind: item
       collection: mail.sent
@@ -185,21 +190,24 @@ templates:
         attachments: {op: contains, value: "{file}"}
 
   - id: save_attachment
+    revision: 2
     text:
       - 'Save the attachment {file} from {person.name}''s email "{subject}" to the {folder} folder.'
       - '{person.first} mailed me {file} (subject "{subject}"). Save that attachment in my {folder} folder.'
     slots:
       person: {pool: people}
-      subject: {pool: email_subjects}
-      file: {pool: pdf_files}
+      mail: {pool: mails}
+      subject: {derive: mail.subject}
+      file: {derive: mail.attachment}
       folder: {values: [Desktop, Documents, Downloads]}
     setup:
       - op: item
         collection: mail.inbox
-        value: {from: "{person.email}", to: [alex@example.com], cc: [], subject: "{subject}", body: "Attached, as promised.", attachments: ["{file}"], read: false, flagged: false, folder: Inbox}
+        value: {from: "{person.email}", to: [alex@example.com], cc: [], subject: "{subject}", body: "{mail.body}", attachments: ["{file}"], read: false, flagged: false, folder: Inbox}
     checker: {kind: file_exists, path: "~/{folder}/{file}"}
 
   - id: flag_message
+    revision: 2
     text:
       - macos: 'Flag the email "{subject}" from {person.name} in Mail so I remember to follow up.'
         windows: 'Flag the email "{subject}" from {person.name} in Outlook so I remember to follow up.'
@@ -209,33 +217,37 @@ templates:
         linux: 'I need to come back to {person.first}''s message "{subject}". Give it a star in Thunderbird.'
     slots:
       person: {pool: people}
-      subject: {pool: email_subjects}
+      mail: {pool: mails}
+      subject: {derive: mail.subject}
     setup:
       - op: item
         collection: mail.inbox
-        value: {from: "{person.email}", to: [alex@example.com], cc: [], subject: "{subject}", body: "Let me know what you think.", attachments: [], read: true, flagged: false, folder: Inbox}
+        value: {from: "{person.email}", to: [alex@example.com], cc: [], subject: "{subject}", body: "{mail.body}", attachments: [], read: true, flagged: false, folder: Inbox}
     checker:
       kind: item
       collection: mail.inbox
       where: {subject: "{subject}", flagged: true}
 
   - id: mark_unread
+    revision: 2
     text:
       - 'Mark the email "{subject}" from {person.name} as unread.'
       - 'I opened "{subject}" from {person.first} too early. Set it back to unread in {app} so I see it later.'
     slots:
       person: {pool: people}
-      subject: {pool: email_subjects}
+      mail: {pool: mails}
+      subject: {derive: mail.subject}
     setup:
       - op: item
         collection: mail.inbox
-        value: {from: "{person.email}", to: [alex@example.com], cc: [], subject: "{subject}", body: "Please review when you can.", attachments: [], read: true, flagged: false, folder: Inbox}
+        value: {from: "{person.email}", to: [alex@example.com], cc: [], subject: "{subject}", body: "{mail.body}", attachments: [], read: true, flagged: false, folder: Inbox}
     checker:
       kind: item
       collection: mail.inbox
       where: {subject: "{subject}", read: false}
 
   - id: move_to_folder
+    revision: 2
     text:
       - macos: 'Move the message "{subject}" from {person.name} out of the Inbox into the {folder} mailbox.'
         windows: 'Move the email "{subject}" from {person.name} out of the Inbox into the {folder} folder in Outlook.'
@@ -243,13 +255,14 @@ templates:
       - 'File {person.first}''s email "{subject}" under {folder} in {app}.'
     slots:
       person: {pool: people}
-      subject: {pool: email_subjects}
-      folder: {pool: mail_folders}
+      mail: {pool: mails}
+      subject: {derive: mail.subject}
+      folder: {derive: mail.folder}
     setup:
       - {op: item, collection: mail.folders, value: {name: "{folder}"}}
       - op: item
         collection: mail.inbox
-        value: {from: "{person.email}", to: [alex@example.com], cc: [], subject: "{subject}", body: "Keep this for your records.", attachments: [], read: true, flagged: false, folder: Inbox}
+        value: {from: "{person.email}", to: [alex@example.com], cc: [], subject: "{subject}", body: "{mail.body}", attachments: [], read: true, flagged: false, folder: Inbox}
     checker:
       kind: item
       collection: mail.inbox
@@ -269,17 +282,19 @@ templates:
       where: {name: "{folder}"}
 
   - id: delete_message
+    revision: 2
     text:
       - 'Delete the email "{subject}" from {person.name}.'
       - 'Get rid of {person.first}''s message "{subject}" in {app}; it can go to the {trash} folder.'
     slots:
       person: {pool: people}
-      subject: {pool: email_subjects}
+      mail: {pool: mails}
+      subject: {derive: mail.subject}
       trash: {pool: mail_trash, hidden: true}
     setup:
       - op: item
         collection: mail.inbox
-        value: {from: "{person.email}", to: [alex@example.com], cc: [], subject: "{subject}", body: "Old news.", attachments: [], read: true, flagged: false, folder: Inbox}
+        value: {from: "{person.email}", to: [alex@example.com], cc: [], subject: "{subject}", body: "{mail.body}", attachments: [], read: true, flagged: false, folder: Inbox}
     checker:
       kind: item
       collection: mail.inbox

@@ -13,6 +13,7 @@
 #   music.shuffle                 bool
 #   music.repeat                  str: "off", "all" or "one"
 #   music.volume                  int, 0-100: the app's own volume slider, not the system volume
+#   system.sound.output_volume    int, 0-100: the system volume, as system_settings.yaml defines it
 #   music.queue                   list of upcoming songs (Up Next / Play queue): {title, artist}
 app: music
 
@@ -205,6 +206,7 @@ templates:
         - {kind: state, path: music.playback_state, value: playing}
 
   - id: set_volume
+    revision: 2
     text:
       - 'Set the volume slider in {app} to about {level}%.'
       - 'The music is too loud. Bring {app}''s own volume down to roughly {level} percent (leave the system volume alone).'
@@ -212,7 +214,12 @@ templates:
       level: {pool: volume_levels}
     setup:
       - {op: state, path: music.volume, value: 100}
-    checker: {kind: state, path: music.volume, op: approx, value: "{level}", tolerance: 5}
+      - {op: state, path: system.sound.output_volume, value: 60}
+    checker:
+      kind: all
+      checks:
+        - {kind: state, path: music.volume, op: approx, value: "{level}", tolerance: 5}
+        - {kind: state, path: system.sound.output_volume, value: 60}
 
   - id: play_next_in_queue
     text:

@@ -42,6 +42,7 @@ pools:
 
 templates:
   - id: favorite_photo
+    revision: 2
     text:
       - macos: 'Mark {photo} as a favorite in Photos by clicking its heart.'
         windows: 'Add {photo} to your favorites in Photos by clicking its heart.'
@@ -62,7 +63,9 @@ templates:
       kind: all
       checks:
         - {kind: item, collection: photos.library, where: {name: "{photo}", favorite: true}}
-        - {kind: item, collection: photos.library, where: {name: IMG_2041.jpg, favorite: false}}
+        - {kind: item, collection: photos.library, where: {name: IMG_2041.jpg, favorite: false, rotation: 0, crop: null}}
+        - {kind: item, collection: photos.library, where: {name: IMG_3187.jpg, favorite: true, rotation: 0, crop: null}}
+        - {kind: item, collection: photos.library, where: {}, count: 3}
 
   - id: unfavorite_photo
     text:
@@ -249,6 +252,7 @@ templates:
         - {kind: item, collection: photos.library, where: {name: IMG_2041.jpg}}
 
   - id: delete_photo
+    revision: 2
     text:
       - macos: 'Delete {photo} from the Photos library (it goes to Recently Deleted).'
         windows: 'Delete {photo} with Photos (it goes to the {os.trash}).'
@@ -269,7 +273,9 @@ templates:
       checks:
         - {kind: item, collection: photos.library, where: {name: "{photo}"}, present: false}
         - {kind: item, collection: photos.trash, where: {name: "{photo}"}}
-        - {kind: item, collection: photos.library, where: {name: IMG_2041.jpg}}
+        - {kind: item, collection: photos.library, where: {name: IMG_2041.jpg, favorite: false, rotation: 0, crop: null}}
+        - {kind: item, collection: photos.library, where: {}, count: 1}
+        - {kind: item, collection: photos.trash, where: {}, count: 1}
 
   - id: export_photo
     text:

@@ -25,6 +25,15 @@ pools:
   scan_docs: [lease-signed, birth-certificate, insurance-card, warranty-card, school-form, medical-bill, permission-slip, utility-bill]
   scan_photos: [grandma-1968, wedding-1985, family-reunion, old-postcard, kids-drawing, baby-photo]
   scan_folders: [Documents, Desktop, Downloads]
+  scan_filings:  # a scanned document and the new Documents folder it belongs in
+    - {doc: lease-signed, folder: Apartment}
+    - {doc: birth-certificate, folder: Family Records}
+    - {doc: insurance-card, folder: Insurance}
+    - {doc: warranty-card, folder: Warranties}
+    - {doc: school-form, folder: School Forms}
+    - {doc: medical-bill, folder: Medical}
+    - {doc: permission-slip, folder: Kids School}
+    - {doc: utility-bill, folder: Utilities}
   scanners: [Canon PIXMA TS6420, Epson EcoTank ET-2850, HP OfficeJet Pro 9015e, Brother MFC-L2710DW, Epson Perfection V39, Canon CanoScan LiDE 300]
   scan_dpis: [300, 600, 1200]
   feeder_pages: [2, 3, 4, 5]
@@ -231,14 +240,16 @@ templates:
         - {kind: state, path: scanner.settings.source, value: feeder}
 
   - id: scan_into_new_folder
+    revision: 2
     text:
       - 'Make a new folder called "{newfolder}" in Documents and scan the page on the glass into it as {doc}.pdf.'
       - macos: 'In Image Capture, use Scan To > Other to create the folder Documents/{newfolder}, then scan the page on the flatbed into it as a PDF named {doc}.'
         windows: 'In Windows Scan, use "Save file to" to create and pick the folder Documents\{newfolder}, scan the page as a PDF, and rename the file to {doc}.pdf.'
         linux: 'Scan the page on the flatbed with Document Scanner and, in the save dialog, create the folder Documents/{newfolder} and save the scan there as {doc}.pdf.'
     slots:
-      doc: {pool: scan_docs}
-      newfolder: {pool: new_folder_names}
+      filing: {pool: scan_filings}
+      doc: {derive: filing.doc}
+      newfolder: {derive: filing.folder}
     setup: *scanner_ready
     checker:
       kind: all

@@ -1,15 +1,34 @@
 # Row 22: Screenshot (Shift-Command-5) / Snipping Tool / GNOME Screenshot.
 #
-# State the checkers and setups use (the simulated desktop implements it):
+# State the checkers and setups use (the simulated desktop does not run Screenshot: a
+# real environment implements this contract, as said per field):
 #   files                        saved screenshots ('~/Desktop/bug-report.png'); a capture
 #                                written over an existing file replaces its content
 #   screenshot.captures          list of {mode: str, window: str or null, delay: int,
-#                                path: str or null, clipboard: bool}: every capture taken.
+#                                path: str or null, clipboard: bool, area: str or null,
+#                                popup: str or null}: every capture taken.
 #                                mode is screen (entire screen), window (one window) or
 #                                selection (a dragged rectangle); window is the app id of the
 #                                captured window ('calculator'); delay the timer in seconds;
 #                                path the file the capture was first saved to (null when it
 #                                was only copied); clipboard whether it went to the clipboard
+#                                area: for a selection, the id of the named screen area
+#                                (`sc_areas`) its rectangle covers, null when it covers
+#                                none or for other modes. The environment finds the
+#                                rectangle (the tool's own record, or the capture's pixels
+#                                located in a full-screen frame grabbed at capture time)
+#                                and names the area it contains whole while being at most
+#                                4 times that area's size: menubar_clock is the clock's
+#                                box (from the accessibility tree), front_title_bar the
+#                                frontmost window's title bar (from the window manager),
+#                                top_left_quarter the screen's top-left quarter, and
+#                                center_square any roughly square selection (sides within
+#                                a ratio of 1.5) at most a third of the screen's height on
+#                                a side that contains the screen's centre
+#                                popup: the id of the transient surface (`sc_popups`) open
+#                                when the capture was taken (after its timer), null when
+#                                none; the environment reads it from the accessibility
+#                                tree / window list at that moment
 #   screenshot.save_location     str: folder captures are saved to (Screenshot's Options >
 #                                Save to; Snipping Tool's Screenshots folder setting; the
 #                                folder GNOME Screenshot's Save dialog offers, i.e. the one it
@@ -17,6 +36,8 @@
 #   screenshot.delay             int: the timer setting in seconds, 0 for none (Screenshot's
 #                                Options > Timer; Snipping Tool's delay; GNOME Screenshot's
 #                                "Grab after a delay of")
+#   web_browser.active_tab.url   the browser's front tab, as tasks/templates/web_browser.yaml
+#                                defines it (browser_window_capture: the site captured)
 app: screenshot
 
 pools:
@@ -29,15 +50,15 @@ pools:
     - {id: weather, slug: weather, name: {macos: Weather, windows: Weather, linux: GNOME Weather}}
   sc_names: [bug-report, error-dialog, meeting-slide, setup-step-1, for-support, weekly-status]
   sc_folders: [Desktop, Documents, Pictures]
-  sc_areas:
-    - {macos: the clock in the menu bar, windows: the clock on the taskbar, linux: the clock in the top bar}
-    - the top-left quarter of the screen
-    - the title bar of the frontmost window
-    - a small square in the middle of the screen
-  sc_popups:
-    - {macos: the menu you get by Control-clicking the desktop, windows: the menu you get by right-clicking the desktop, linux: the menu you get by right-clicking the desktop}
-    - {macos: Launchpad, windows: the Start menu, linux: the Activities overview}
-    - {macos: Notification Center, windows: the calendar flyout from the taskbar clock, linux: the calendar menu from the top bar clock}
+  sc_areas:  # a named screen area and how the instruction says it (see the header's `area`)
+    - {id: menubar_clock, text: {macos: the clock in the menu bar, windows: the clock on the taskbar, linux: the clock in the top bar}}
+    - {id: top_left_quarter, text: the top-left quarter of the screen}
+    - {id: front_title_bar, text: the title bar of the frontmost window}
+    - {id: center_square, text: a small square in the middle of the screen}
+  sc_popups:  # a transient surface and how the instruction says it (see the header's `popup`)
+    - {id: desktop_menu, text: {macos: the menu you get by Control-clicking the desktop, windows: the menu you get by right-clicking the desktop, linux: the menu you get by right-clicking the desktop}}
+    - {id: launcher, text: {macos: Launchpad, windows: the Start menu, linux: the Activities overview}}
+    - {id: clock_panel, text: {macos: Notification Center, windows: the calendar flyout from the taskbar clock, linux: the calendar menu from the top bar clock}}
   sc_timers:
     - {phrase: wait 5 seconds before each capture, n: 5, start: 0}
     - {phrase: wait 10 seconds before each capture, n: 10, start: 0}
@@ -86,11 +107,12 @@ templates:
         - {kind: item, collection: screenshot.captures, where: {mode: window, window: "{w.id}"}}
 
   - id: selection_save
+    revision: 2
     text:
-      - 'Take a screenshot of only {area}, by dragging a rectangle around it, and save it as {name}.png in Pictures.'
-      - macos: 'Press Shift-{os.mod}-4, drag around {area}, then rename the screenshot {name}.png and move it to Pictures.'
-        windows: 'Use Snipping Tool''s Rectangle mode to capture just {area}, and save it in Pictures as {name}.png.'
-        linux: 'Use GNOME Screenshot''s Select area to grab to capture just {area}, and save it in Pictures as {name}.png.'
+      - 'Take a screenshot of only {area.text}, by dragging a rectangle around it, and save it as {name}.png in Pictures.'
+      - macos: 'Press Shift-{os.mod}-4, drag around {area.text}, then rename the screenshot {name}.png and move it to Pictures.'
+        windows: 'Use Snipping Tool''s Rectangle mode to capture just {area.text}, and save it in Pictures as {name}.png.'
+        linux: 'Use GNOME Screenshot''s Select area to grab to capture just {area.text}, and save it in Pictures as {name}.png.'
     slots:
       area: {pool: sc_areas}
       name: {pool: sc_names}
@@ -98,7 +120,7 @@ templates:
       kind: all
       checks:
         - {kind: file_exists, path: "~/Pictures/{name}.png"}
-        - {kind: item, collection: screenshot.captures, where: {mode: selection}}
+        - {kind: item, collection: screenshot.captures, where: {mode: selection, area: "{area.id}"}}
 
   - id: delayed_full_screen
     text:
@@ -181,12 +203,13 @@ templates:
     checker: {kind: item, collection: screenshot.captures, where: {mode: window, window: "{w.id}", clipboard: true}}
 
   - id: selection_to_clipboard
+    revision: 2
     text:
-      - 'Grab a screenshot of just {area} and copy it to the clipboard, without saving a file.'
-      - 'I want to paste a picture of {area} into an email. Capture only that part of the screen with {app} and put it on the clipboard.'
+      - 'Grab a screenshot of just {area.text} and copy it to the clipboard, without saving a file.'
+      - 'I want to paste a picture of {area.text} into an email. Capture only that part of the screen with {app} and put it on the clipboard.'
     slots:
       area: {pool: sc_areas}
-    checker: {kind: item, collection: screenshot.captures, where: {mode: selection, clipboard: true}}
+    checker: {kind: item, collection: screenshot.captures, where: {mode: selection, area: "{area.id}", clipboard: true}}
 
   - id: capture_into_new_folder
     text:
@@ -202,9 +225,10 @@ templates:
         - {kind: item, collection: screenshot.captures, where: {mode: screen}}
 
   - id: capture_popup_with_delay
+    revision: 2
     text:
-      - 'Take a full-screen screenshot while {popup} is open. Set a {n}-second timer so there is time to open it, and save the result on the Desktop as {name}.png.'
-      - 'I need a screenshot of {popup}, which closes as soon as I click anything. Use {app} with a {n}-second delay, open it during the countdown, and save the capture to the Desktop as {name}.png.'
+      - 'Take a full-screen screenshot while {popup.text} is open. Set a {n}-second timer so there is time to open it, and save the result on the Desktop as {name}.png.'
+      - 'I need a screenshot of {popup.text}, which closes as soon as I click anything. Use {app} with a {n}-second delay, open it during the countdown, and save the capture to the Desktop as {name}.png.'
     slots:
       popup: {pool: sc_popups}
       n: {values: [5, 10]}
@@ -213,11 +237,11 @@ templates:
       kind: all
       checks:
         - {kind: file_exists, path: "~/Desktop/{name}.png"}
-        - {kind: item, collection: screenshot.captures, where: {mode: screen, delay: "{n}"}}
-    # The checker sees that a delayed full-screen capture was saved; whether the popup
-    # is visible in it is for a judge.
+        - {kind: item, collection: screenshot.captures, where: {mode: screen, delay: "{n}", popup: "{popup.id}"}}
+    # A delayed full-screen capture taken while the popup was open.
 
   - id: browser_window_capture
+    revision: 2
     text:
       - 'Open {site.name} ({site.url}) in {apps.web_browser} and save a screenshot of just the browser window as {name}.png in Pictures.'
       - 'I want to put {site.name} on a slide. Load {site.url} in {apps.web_browser}, capture only that window with {app}, and save it to Pictures as {name}.png.'
@@ -229,6 +253,7 @@ templates:
       checks:
         - {kind: file_exists, path: "~/Pictures/{name}.png"}
         - {kind: item, collection: screenshot.captures, where: {mode: window, window: web_browser}}
+        - {kind: state, path: web_browser.active_tab.url, op: contains, value: "{site.domain}"}
 
   - id: two_window_captures
     text:

@@ -174,12 +174,14 @@ templates:
     checker: {kind: file_content, path: "~/Desktop/{file}", contains: "{note}"}
 
   - id: note_from_file
+    revision: 2
     text:
       - 'Open {file} from Documents and put its text on a new sticky note.'
       - 'Make a sticky note in {app} whose text is the sentence inside Documents/{file}.'
     slots:
-      file: {values: [notice.txt, memo.txt, message.txt, reminder.txt]}
-      body: {pool: sentences, hidden: true}
+      doc: {pool: text_docs}
+      file: {derive: doc.name}
+      body: {derive: doc.content}
     setup:
       - {op: file, path: "~/Documents/{file}", content: "{body}\n"}
     checker: {kind: item, collection: sticky_notes.notes, where: {text: {op: contains, value: "{body}"}}}

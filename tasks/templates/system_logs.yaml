@@ -19,6 +19,9 @@
 #                                  last looked for with Find); '' when none
 #   system_logs.view.source_filter str: process / event source the list is limited to;
 #                                  '' when none
+#   system_logs.view.log           str: the log the list shows: Event Viewer's Windows Logs >
+#                                  application | system | security; all on Console and
+#                                  Logs, which list every log together
 #   system_logs.view.levels        list of str: levels the list is limited to, [] for
 #                                  all (Console Errors and Faults = [critical, error];
 #                                  GNOME Logs Important = [critical, error])
@@ -92,6 +95,7 @@ pools:
 
 templates:
   - id: filter_by_source
+    revision: 2
     text:
       - macos: 'In Console, limit the message list to the process {src.proc} (type "{src.proc}" in the search field and pick Process).'
         windows: 'In Event Viewer, open Windows Logs > System and use Filter Current Log to show only events from the source {src.proc}.'
@@ -103,9 +107,15 @@ templates:
       - {op: item, collection: system.logs.entries, value: {time: "2027-01-04 09:12:05", level: warning, source: "{src.proc}", message: "{src.warn}", log: system}}
       - {op: state, path: system_logs.view.source_filter, value: ""}
       - {op: state, path: system_logs.view.search, value: ""}
-    checker: {kind: state, path: system_logs.view.source_filter, value: "{src.proc}"}
+      - {op: state, path: system_logs.view.log, value: {macos: all, windows: application, linux: all}}
+    checker:
+      kind: all
+      checks:
+        - {kind: state, path: system_logs.view.source_filter, value: "{src.proc}"}
+        - {kind: state, path: system_logs.view.log, value: {macos: all, windows: system, linux: all}}
 
   - id: search_messages
+    revision: 2
     text:
       - macos: 'Search the Console messages for "{word}".'
         windows: 'In Event Viewer, open Windows Logs > System and use Find to look for "{word}".'
@@ -116,9 +126,15 @@ templates:
       word: {pool: search_words}
     setup:
       - {op: state, path: system_logs.view.search, value: ""}
-    checker: {kind: state, path: system_logs.view.search, value: "{word}"}
+      - {op: state, path: system_logs.view.log, value: {macos: all, windows: application, linux: all}}
+    checker:
+      kind: all
+      checks:
+        - {kind: state, path: system_logs.view.search, value: "{word}"}
+        - {kind: state, path: system_logs.view.log, value: {macos: all, windows: system, linux: all}}
 
   - id: errors_only
+    revision: 2
     text:
       - macos: '{reason} In Console, switch the list to Errors and Faults only.'
         windows: '{reason} In Event Viewer, filter the System log to show only Critical and Error events.'
@@ -128,15 +144,18 @@ templates:
       reason: {values: ["My computer keeps freezing.", "An app crashed twice today.", "IT asked me to check for problems.", "Something went wrong during the last restart."]}
     setup:
       - {op: state, path: system_logs.view.levels, value: []}
+      - {op: state, path: system_logs.view.log, value: {macos: all, windows: application, linux: all}}
     checker:
       kind: all
       checks:
+        - {kind: state, path: system_logs.view.log, value: {macos: all, windows: system, linux: all}}
         - {kind: state, path: system_logs.view.levels, op: contains, value: error}
         - {kind: state, path: system_logs.view.levels, op: contains, value: critical}
         - {kind: state, path: system_logs.view.levels, op: not_contains, value: warning}
         - {kind: state, path: system_logs.view.levels, op: not_contains, value: info}
 
   - id: errors_from_source
+    revision: 2
     text:
       - macos: 'In Console, show only the errors and faults logged by {src.proc}: filter by that process and turn on Errors and Faults.'
         windows: 'In Event Viewer, filter the System log to the source {src.proc} and to the Critical and Error levels.'
@@ -148,11 +167,14 @@ templates:
       - {op: item, collection: system.logs.entries, value: {time: "2027-01-04 10:02:44", level: error, source: "{src.proc}", message: "{src.error}", log: system}}
       - {op: state, path: system_logs.view.source_filter, value: ""}
       - {op: state, path: system_logs.view.levels, value: []}
+      - {op: state, path: system_logs.view.log, value: {macos: all, windows: application, linux: all}}
     checker:
       kind: all
       checks:
         - {kind: state, path: system_logs.view.source_filter, value: "{src.proc}"}
+        - {kind: state, path: system_logs.view.log, value: {macos: all, windows: system, linux: all}}
         - {kind: state, path: system_logs.view.levels, op: contains, value: error}
+        - {kind: state, path: system_logs.view.levels, op: contains, value: critical}
         - {kind: state, path: system_logs.view.levels, op: not_contains, value: warning}
         - {kind: state, path: system_logs.view.levels, op: not_contains, value: info}
 

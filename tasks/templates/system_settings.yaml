@@ -29,7 +29,11 @@
 #   system.wifi.enabled                bool: the Wi-Fi radio is on
 #   system.wifi.network                str | null: name (SSID) of the joined network
 #   system.wifi.available_networks     list of {name, security, password}: networks in
-#                                      range; joining succeeds only with the right password
+#                                      range; joining succeeds only with the right password.
+#                                      The password is the network's (a setup writes it;
+#                                      a real environment sets it on its test access
+#                                      point), never read back: system.wifi.network naming
+#                                      a secured network proves its password was given
 #   system.bluetooth.enabled           bool: the Bluetooth radio is on
 #   system.bluetooth.devices           list of {name, paired: bool, connected: bool}
 #   system.sound.output_volume         int 0-100: volume of the current output device
@@ -55,7 +59,13 @@
 #                                      Windows "Regional format", GNOME "Formats"
 #   system.language.preferred          str: display language ('English'); not the region
 #   system.users                       list of {full_name, username, account_type:
-#                                      standard | administrator}
+#                                      standard | administrator, password}. No OS shows
+#                                      a password: password is one the account accepts.
+#                                      The simulated desktop keeps what was typed when the
+#                                      account was made; a real environment tests the
+#                                      password a checker names (macOS `dscl . -authonly`,
+#                                      Windows LogonUser, Linux PAM) and reports it when it
+#                                      signs the user in, null otherwise
 #   system.privacy.location_services   bool
 app: system_settings
 
@@ -362,6 +372,7 @@ templates:
         - {kind: state, path: system.language.preferred, value: English}
 
   - id: add_user
+    revision: 2
     text:
       - macos: 'In System Settings > Users & Groups, add {acct.a} user for {person.name} with the account name {username} and the password {pw}.'
         windows: 'In Settings > Accounts > Other users, add a local account (no Microsoft account) named {username} for {person.name} with the password {pw}, and make it {acct.a} account.'
@@ -378,7 +389,7 @@ templates:
     checker:
       kind: item
       collection: system.users
-      where: {username: "{username}", account_type: "{acct.value}"}
+      where: {username: "{username}", account_type: "{acct.value}", password: {value: "{pw}", match: exact}}
 
   - id: location_services
     text:

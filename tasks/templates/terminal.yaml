@@ -36,11 +36,15 @@ pools:
     - {old: report_v1.md, new: report_final.md}
     - {old: todo.md, new: done.md}
     - {old: script.sh.bak, new: script.sh}
-  ext_groups:
-    - {ext: pdf, a: invoice-1042.pdf, b: lease.pdf, other: beach-sunset.jpg}
-    - {ext: jpg, a: IMG_2041.jpg, b: cat-sleeping.jpg, other: menu.pdf}
-    - {ext: png, a: receipt-scan.png, b: floor-plan.png, other: notes.txt}
-    - {ext: mp3, a: lecture-week3.mp3, b: song-demo.mp3, other: boarding-pass.pdf}
+  ext_moves:  # files of one type and a Documents folder that fits them
+    - {ext: pdf, a: invoice-1042.pdf, b: invoice-1043.pdf, other: beach-sunset.jpg, dest: Invoices}
+    - {ext: pdf, a: lease.pdf, b: contract-northwind.pdf, other: IMG_2041.jpg, dest: Contracts}
+    - {ext: pdf, a: boarding-pass.pdf, b: hotel-booking.pdf, other: notes.txt, dest: Travel}
+    - {ext: jpg, a: IMG_2041.jpg, b: cat-sleeping.jpg, other: menu.pdf, dest: Photos 2026}
+    - {ext: jpg, a: receipt-0931.jpg, b: receipt-0932.jpg, other: lease.pdf, dest: Receipts}
+    - {ext: png, a: logo-draft.png, b: floor-plan.png, other: notes.txt, dest: Design Assets}
+    - {ext: png, a: chart-q3.png, b: chart-q4.png, other: song-demo.mp3, dest: Reports}
+    - {ext: mp3, a: lecture-week3.mp3, b: lecture-week4.mp3, other: boarding-pass.pdf, dest: School}
   counted_files:
     - {name: guests.txt, text: "Anna\nBen\nCarla\nDavid\nElena\n", count: 5}
     - {name: tasks.txt, text: "Buy groceries\nCall mom\nPay rent\n", count: 3}
@@ -154,14 +158,15 @@ templates:
       ends_with: "{note}"
 
   - id: move_by_extension
+    revision: 2
     text:
       - 'Use {app} to move every .{kind.ext} file in Downloads into Documents/{dest}. Leave the other files where they are.'
       - macos: 'In Terminal, create ~/Documents/{dest} if needed and move ~/Downloads/*.{kind.ext} into it with mv.'
         windows: 'In Windows Terminal, make sure Documents\{dest} exists and move all *.{kind.ext} files from Downloads into it with Move-Item.'
         linux: 'In GNOME Terminal, create ~/Documents/{dest} if needed and move ~/Downloads/*.{kind.ext} into it with mv.'
     slots:
-      kind: {pool: ext_groups}
-      dest: {pool: work_folders}
+      kind: {pool: ext_moves}
+      dest: {derive: kind.dest}
     setup:
       - {op: file, path: "~/Downloads/{kind.a}", content: ""}
       - {op: file, path: "~/Downloads/{kind.b}", content: ""}
@@ -226,6 +231,7 @@ templates:
         - {kind: file_content, path: "~/Desktop/{names.file}", equals: "{names.unsorted}"}
 
   - id: archive_folder
+    revision: 2
     text:
       - 'Using {app}, pack the "{folder}" folder from Documents into an archive named "{folder}.{ext}" on the Desktop. Keep the original folder.'
       - macos: 'In Terminal, cd into ~/Documents and zip the "{folder}" folder recursively into ~/Desktop/"{folder}.{ext}".'
@@ -239,8 +245,8 @@ templates:
     checker:
       kind: all
       checks:
-        - {kind: file_exists, path: "~/Desktop/{folder}.{ext}"}
-        - {kind: file_exists, path: "~/Documents/{folder}/notes.txt"}
+        - {kind: archive, path: "~/Desktop/{folder}.{ext}", contains: ["{folder}/notes.txt"], only: true}
+        - {kind: file_content, path: "~/Documents/{folder}/notes.txt", equals: "Keep these."}
 
   - id: find_and_copy
     text:

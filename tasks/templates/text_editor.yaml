@@ -6,8 +6,12 @@
 #   text_editor.preferences.word_wrap  bool
 #   text_editor.preferences.font_size  int, points
 #   text_editor.preferences.font_family  str
-#   text_editor.preferences.status_bar   bool: TextEdit's ruler, Notepad's status bar,
-#                                        GNOME Text Editor's line numbers
+#   text_editor.preferences.ruler        bool: TextEdit's ruler (Format > Text > Show Ruler);
+#                                        false on the other editors, which have none
+#   text_editor.preferences.status_bar   bool: Notepad's status bar (View > Status Bar);
+#                                        false on the other editors, which have none
+#   text_editor.preferences.line_numbers bool: GNOME Text Editor's line numbers; false on
+#                                        the other editors, which have none
 app: text_editor
 
 pools:
@@ -24,13 +28,15 @@ pools:
 
 templates:
   - id: new_file_with_sentence
+    revision: 2
     text:
       - 'Open {app}, type "{sentence}" into a new document and save it as {file} in the {folder} folder.'
       - 'Create a new text file in {app} that says "{sentence}", then save it to {folder} with the name {file}.'
       - 'I need a file called {file} in my {folder} folder containing exactly this line: "{sentence}". Use {app}.'
     slots:
-      sentence: {pool: sentences}
-      file: {pool: txt_files}
+      doc: {pool: text_docs}
+      sentence: {derive: doc.content}
+      file: {derive: doc.name}
       folder: {values: [Documents, Desktop, Downloads]}
     checker: {kind: file_content, path: "~/{folder}/{file}", equals: "{sentence}"}
 
@@ -59,28 +65,32 @@ templates:
     checker: {kind: file_content, path: "~/{folder}/{file}", ends_with: "{note}"}
 
   - id: prepend_heading
+    revision: 2
     text:
       - 'Put the heading "{heading}" on the first line of {file} in Documents, above what is already there, and save it with {app}.'
       - 'In {app}, open Documents/{file} and insert "{heading}" as its new first line. Save when done.'
     slots:
-      heading: {pool: headings}
-      file: {values: [ideas.txt, draft.txt, journal.txt, quotes.txt]}
+      doc: {pool: text_docs}
+      heading: {derive: doc.heading}
+      file: {derive: doc.name}
     setup:
-      - {op: file, path: "~/Documents/{file}", content: "First draft, needs a title.\n"}
-    checker: {kind: file_content, path: "~/Documents/{file}", starts_with: "{heading}", contains: "First draft"}
+      - {op: file, path: "~/Documents/{file}", content: "{doc.content}\n"}
+    checker: {kind: file_content, path: "~/Documents/{file}", starts_with: "{heading}", contains: "{doc.content}"}
 
   - id: replace_word
+    revision: 2
     text:
       - 'In {file} on the Desktop, replace every "{pair.old}" with "{pair.new}" and save the file.'
       - 'Open the Desktop file {file} in {app}, change all occurrences of "{pair.old}" to "{pair.new}", then save.'
       - 'Use Find and Replace in {app} to turn "{pair.old}" into "{pair.new}" throughout {file} (Desktop), and save it.'
     slots:
-      pair: {pool: replacements}
-      file: {values: [report.txt, letter.txt, memo.txt]}
+      pair: {pool: revisions}
+      file: {derive: pair.file}
     setup:
-      - {op: file, path: "~/Desktop/{file}", content: "Status: {pair.old}. Next review: {pair.old} again.\n"}
-    # Both occurrences replaced (the new word may contain the old one: Sept -> September).
-    checker: {kind: file_content, path: "~/Desktop/{file}", contains: "Status: {pair.new}. Next review: {pair.new} again.", match: exact}
+      - {op: file, path: "~/Desktop/{file}", content: "{pair.before}\n"}
+    # Both occurrences replaced and the rest kept: the whole corrected line is checked
+    # (also because the new word may contain the old one: Sept -> September).
+    checker: {kind: file_content, path: "~/Desktop/{file}", contains: "{pair.after}", match: exact}
 
   - id: save_copy_as
     text:
@@ -99,13 +109,15 @@ templates:
         - {kind: file_exists, path: "~/Documents/{src}"}
 
   - id: save_unsaved_document
+    revision: 2
     text:
       - 'The {app} window has an unsaved document. Save it in {folder} as {file}.'
       - 'Save the untitled {app} document that is already open, naming it {file} and putting it in {folder}.'
     slots:
       folder: {values: [Documents, Desktop, Downloads]}
-      file: {values: [meeting-notes.txt, ideas.txt, reading-list.txt, quotes.txt]}
-      body: {pool: sentences, hidden: true}
+      doc: {pool: text_docs}
+      file: {derive: doc.name}
+      body: {derive: doc.content}
     setup:
       - {op: item, collection: text_editor.documents, value: {name: Untitled, text: "{body}", modified: true, path: null}}
     checker: {kind: file_content, path: "~/{folder}/{file}", equals: "{body}"}
@@ -159,13 +171,15 @@ templates:
         - {kind: file_content, path: "~/Documents/{file}", contains: ["Check the mail", "Water the plants"]}
 
   - id: copy_file_contents
+    revision: 2
     text:
       - 'Copy everything in {src} into a new file named {dst}, both in Documents, using {app}.'
       - 'Using copy and paste in {app}, put the full text of Documents/{src} into a new document and save it as Documents/{dst}.'
     slots:
-      src: {values: [quotes.txt, contacts.txt, recipe.txt]}
-      dst: {values: [quotes-copy.txt, contacts-2027.txt, recipe-shared.txt, clipboard.txt]}
-      body: {pool: sentences, hidden: true}
+      doc: {pool: text_docs}
+      src: {derive: doc.name}
+      dst: {derive: "'copy-of-' + doc.name"}
+      body: {derive: doc.content}
     setup:
       - {op: file, path: "~/Documents/{src}", content: "{body}"}
     checker: {kind: file_content, path: "~/Documents/{dst}", equals: "{body}"}
@@ -180,12 +194,14 @@ templates:
     checker: {kind: file_content, path: "~/Desktop/note-for-{person.first}.txt", equals: "Hi {person.first}! {note}."}
 
   - id: close_without_saving
+    revision: 2
     text:
       - 'Close the open {app} document without saving the changes made to {file}.'
       - 'Someone typed over {file} in {app} by mistake. Close it and discard the unsaved edits so the file stays as it was.'
     slots:
-      file: {values: [budget-notes.txt, contract.txt, speech.txt, minutes.txt]}
-      body: {pool: sentences, hidden: true}
+      doc: {pool: text_docs}
+      file: {derive: doc.name}
+      body: {derive: doc.content}
     setup:
       - {op: file, path: "~/Documents/{file}", content: "{body}"}
       - {op: item, collection: text_editor.documents, value: {name: "{file}", text: "DELETE ME", modified: true, path: "~/Documents/{file}"}}
@@ -196,15 +212,19 @@ templates:
         - {kind: item, collection: text_editor.documents, where: {name: "{file}"}, present: false}
 
   - id: status_bar
+    revision: 2
     text:
       - macos: 'Turn on TextEdit''s ruler with Format > Text > Show Ruler.'
         windows: 'Show the status bar at the bottom of the Notepad window (View > Status bar).'
         linux: 'Turn on line numbers in GNOME Text Editor.'
+    slots:
+      pref: {values: [{macos: ruler, windows: status_bar, linux: line_numbers}], hidden: true}
     setup:
-      - {op: state, path: text_editor.preferences.status_bar, value: false}
-    checker: {kind: state, path: text_editor.preferences.status_bar, value: true}
-    # One task; on each OS the editor's own "show more chrome" option (ruler, status
-    # bar, line numbers) is what text_editor.preferences.status_bar records.
+      - {op: state, path: "text_editor.preferences.{pref}", value: false}
+    checker: {kind: state, path: "text_editor.preferences.{pref}", value: true}
+    # One logical task, "show the editor's own extra display row": TextEdit's ruler,
+    # Notepad's status bar, GNOME Text Editor's line numbers (no editor has the other
+    # two). Each is its own state key, so a key means one thing on every OS.
 
   - id: date_heading
     text:

@@ -72,14 +72,25 @@ templates:
         - {kind: item, collection: weather.locations, where: {city: "{trip.stops.2}"}}
 
   - id: trip_date_city
+    revision: 2
     text:
-      - 'I fly to {city.name} on {date.text}. Add the city to {app} so I can watch the forecast until then.'
-      - 'Before my {date.text} trip to {city.name}, save that city in {app}.'
+      - 'This year I fly to {a.name} on {da.text} and to {b.name} on {db.text}. Add only the city of my earlier trip to {app} for now, so I can watch its forecast until then.'
+      - 'My two trips this year: {a.name} on {da.text}, {b.name} on {db.text}. Save just the city I visit first in {app}; I will add the other one later.'
     slots:
-      city: {pool: cities}
-      date: {pool: dates}
-    require: ["city.name != 'Reykjavik'"]
-    checker: {kind: item, collection: weather.locations, where: {city: "{city.name}"}}
+      a: {pool: cities}
+      da: {pool: dates}
+      b: {pool: cities}
+      db: {pool: dates}
+      first: {derive: "a.name if da.iso < db.iso else b.name"}
+      later: {derive: "b.name if da.iso < db.iso else a.name"}
+    distinct: [[a, b], [da, db]]
+    require: ["a.name != 'Reykjavik' and b.name != 'Reykjavik'"]
+    # The dates pick the city: the earlier trip's is saved, the later one's is not (yet).
+    checker:
+      kind: all
+      checks:
+        - {kind: item, collection: weather.locations, where: {city: "{first}"}}
+        - {kind: item, collection: weather.locations, where: {city: "{later}"}, present: false}
 
   - id: landmark_city_add
     text:

@@ -329,6 +329,14 @@ class Desktop:
             popup = self.popup
             if popup.rect.contains(x, y) and not right:
                 for item, r in popup.item_rects():
+                    if r.contains(x, y) and item.enabled and item.submenu is not None:
+                        self.open_popup(
+                            item.submenu,
+                            Rect(popup.rect.right - 4, r.y - 4, 0, 0),
+                            owner=popup.owner,
+                            popup_id=f"submenu:{popup.id}>{item.label}",
+                        )
+                        return f"opened submenu {item.label!r}"
                     if r.contains(x, y) and item.enabled:
                         self.close_popup()
                         if item.action:
@@ -435,6 +443,7 @@ class Desktop:
                             item.checked,
                             separator_before=(i == 0 and bool(items)) or item.separator_before,
                             id=f"{menu.title}:{item.key}",
+                            submenu=item.submenu,
                         )
                     )
             r = next(r for n, r in win.chrome_buttons() if n == "menu")
@@ -589,7 +598,7 @@ class Desktop:
             on_bar = self.theme.global_menu_bar and not win.is_dialog
             app_items = win.app.app_menu_items(win) if on_bar else []
             for menu in [*win.menus(), Menu("__app__", app_items)]:
-                for item in menu.items:
+                for item in [i for top in menu.items for i in [top, *(top.submenu or [])]]:
                     if (
                         item.shortcut
                         and item.enabled

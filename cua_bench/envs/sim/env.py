@@ -24,6 +24,7 @@ from PIL import Image
 from cua_bench.checkers import evaluate
 from cua_bench.envs.sim.apps import SUPPORTED_APPS
 from cua_bench.envs.sim.desktop import Desktop
+from cua_bench.envs.sim.judgeability import judge_task
 from cua_bench.envs.sim.render import render
 from cua_bench.envs.sim.state import SimState
 from cua_bench.envs.sim.theme import LOOKS, load_theme
@@ -40,6 +41,14 @@ NOTIFICATIONS = [
     ("Backup", "Your last backup finished successfully."),
     ("Mail", "3 new messages in Inbox."),
 ]
+
+
+JUDGEABILITY_SEED = 0
+"""Seed of the runs ``success_visible`` compares (the default of ``cua-bench tasks
+judgeability``): it is a property of the task and the look, not of an episode's seed."""
+
+_VISIBLE: dict[tuple[Any, ...], bool | None] = {}
+"""success_visible per (task, look, screen size, distractors), for this process."""
 
 
 class TaskNotSupported(CuaBenchError):
@@ -69,6 +78,7 @@ class SimDesktopEnv(gymnasium.Env):
     """The simulated desktop in one of three OS looks."""
 
     metadata = {"render_modes": ["rgb_array"], "render_fps": 2}
+    env_id = ENV_ID
 
     def __init__(
         self,
@@ -173,6 +183,25 @@ class SimDesktopEnv(gymnasium.Env):
 
     def render(self) -> np.ndarray:
         return np.asarray(self.screenshot())
+
+    def success_visible(self, task: Task) -> bool | None:
+        """Whether ``task``'s success shows on the final frame in this environment's look
+        and screen size (:func:`cua_bench.envs.sim.judgeability.judge_task` at
+        :data:`JUDGEABILITY_SEED` on a scratch environment, so this one's episode is
+        untouched); None when the oracle cannot solve it. Computed once per task and look
+        in a process."""
+        look = self.look or (task.os if task.os in LOOKS else "linux")
+        # the whole task, not only its id: a test or a tool may vary a task under one id
+        key = (task.model_dump_json(), look, self.width, self.height, self.distractors)
+        if key not in _VISIBLE:
+            scratch = SimDesktopEnv(
+                look=look, width=self.width, height=self.height, distractors=self.distractors
+            )
+            try:
+                _VISIBLE[key] = judge_task(task, JUDGEABILITY_SEED, env=scratch).success_visible
+            except Exception:  # the oracle or the task's setup failed: it cannot tell
+                _VISIBLE[key] = None
+        return _VISIBLE[key]
 
     # ---------------------------------------------------------------- helpers
 

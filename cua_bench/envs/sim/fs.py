@@ -34,6 +34,19 @@ def join(folder: str, child: str) -> str:
     return norm(folder.rstrip("/") + "/" + child)
 
 
+def archive_text(fmt: str, entries: list[str]) -> str:
+    """What an archive file holds on the simulated disk: its format and member paths."""
+    return f"{fmt} archive:\n" + "".join(f"{e}\n" for e in entries)
+
+
+def archive_members(text: str | None) -> list[str] | None:
+    """The member paths of an archive file written by :func:`archive_text`, else ``None``."""
+    head, _, rest = (text or "").partition("\n")
+    if not head.endswith(" archive:") or " " in head[: -len(" archive:")]:
+        return None
+    return [line for line in rest.split("\n") if line]
+
+
 @dataclass
 class TrashItem:
     """A deleted file or folder and where it came from."""

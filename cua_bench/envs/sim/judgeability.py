@@ -13,10 +13,10 @@ result.
 from __future__ import annotations
 
 import random
+from typing import Any
 
 import numpy as np
 
-from cua_bench.envs.sim.env import ENV_ID, SimDesktopEnv
 from cua_bench.envs.sim.geometry import Rect
 from cua_bench.envs.sim.oracle import Driver
 from cua_bench.envs.sim.render import clock_rects
@@ -25,7 +25,7 @@ from cua_bench.schema import Action, Task, TaskJudgeability
 MAX_STEPS = 200
 
 
-def frame_and_masks(env: SimDesktopEnv) -> tuple[np.ndarray, list[Rect]]:
+def frame_and_masks(env: Any) -> tuple[np.ndarray, list[Rect]]:
     """The current frame and the rectangles that say nothing about the task."""
     desk = env.desktop
     assert desk is not None
@@ -41,9 +41,10 @@ def frames_match(a: np.ndarray, b: np.ndarray, masks: list[Rect]) -> bool:
     return bool(np.array_equal(a, b))
 
 
-def judge_task(task: Task, seed: int = 0, *, env: SimDesktopEnv | None = None) -> TaskJudgeability:
-    """``success_visible`` of ``task`` on the simulated desktop at ``seed``."""
-    env = env or SimDesktopEnv()
+def judge_task(task: Task, seed: int, *, env: Any) -> TaskJudgeability:
+    """``success_visible`` of ``task`` on the simulated desktop ``env`` (a
+    ``SimDesktopEnv``, typed loosely because the environment's ``success_visible`` hook
+    calls this module) at ``seed``."""
     env.reset(seed=seed, options={"task": task})
     desk = env.desktop
     assert desk is not None
@@ -62,7 +63,7 @@ def judge_task(task: Task, seed: int = 0, *, env: SimDesktopEnv | None = None) -
         "template_id": task.template_id,
         "os": task.os,
         "look": desk.theme.name,
-        "env": ENV_ID,
+        "env": env.env_id,
         "seed": seed,
         "steps": len(actions),
     }

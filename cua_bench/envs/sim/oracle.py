@@ -272,8 +272,9 @@ class Driver:
             return
         yield from self.launch(app_id, clear=False)
 
-    def menu(self, win: Window, title: str, label: str) -> Iterator[Action]:
-        """Choose ``title`` > ``label`` where this OS shows the window's menus."""
+    def menu(self, win: Window, title: str, label: str, *deeper: str) -> Iterator[Action]:
+        """Choose ``title`` > ``label`` (> ``deeper``... through cascading submenus) where
+        this OS shows the window's menus."""
         yield from self.focus(win)
         self.live(win)
         theme = self.desk.theme.name
@@ -299,11 +300,14 @@ class Driver:
         popup = self.desk.popup
         if popup is None:
             raise OracleError("the menu did not open")
-        for item, r in popup.item_rects():
-            if item.label == wanted:
-                yield self.click_at(*r.center)
-                return
-        raise OracleError(f"no item {label!r} in menu {title!r}")
+        for step in (wanted, *deeper):
+            popup = self.desk.popup
+            if popup is None:
+                raise OracleError(f"the menu closed before {step!r}")
+            r = next((r for item, r in popup.item_rects() if item.label == step), None)
+            if r is None:
+                raise OracleError(f"no item {step!r} in menu {title!r}")
+            yield self.click_at(*r.center)
 
     def choose(self, win: Window, dropdown_id: str, option: str) -> Iterator[Action]:
         """Pick ``option`` from a dropdown."""

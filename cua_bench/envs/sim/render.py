@@ -289,7 +289,9 @@ def _draw_popup(img: Image.Image, desk: Desktop) -> None:
         if item.checked:
             draw_text(img, (r.x + 6, y), "✓", color, size)
         draw_text(img, (r.x + 24, y), item.label, color, size)
-        if item.shortcut:
+        if item.submenu is not None:
+            draw_text(img, (r.right - 20, y), "▸", color, size)
+        elif item.shortcut:
             shown = _shortcut_text(item.shortcut, t)
             draw_text(
                 img, (r.right - 12 - text_width(shown, size), y), shown, t.color("muted"), size

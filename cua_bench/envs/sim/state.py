@@ -1,7 +1,7 @@
 """What checkers read and setups write on the simulated desktop.
 
 ``SimState`` implements :class:`cua_bench.checkers.CheckState` over the desktop: files
-from its file system, dotted paths from the apps' state dicts (``notes.notes``) and the
+(and the members of the archives among them) from its file system, dotted paths from the apps' state dicts (``notes.notes``) and the
 system state (``system.clipboard``).
 """
 
@@ -11,6 +11,7 @@ import copy
 from typing import Any
 
 from cua_bench.envs.sim.desktop import Desktop
+from cua_bench.envs.sim.fs import archive_members
 
 
 class SimState:
@@ -30,6 +31,9 @@ class SimState:
 
     def file_exists(self, path: str) -> bool:
         return self.desktop.fs.exists(path)
+
+    def archive_entries(self, path: str) -> list[str] | None:
+        return archive_members(self.desktop.fs.read(path))
 
     def get(self, path: str) -> Any:
         namespace, *parts = path.split(".")

@@ -51,6 +51,7 @@ class MenuItem:
     checked: bool | None = None
     separator_before: bool = False
     id: str | None = None
+    submenu: list[MenuItem] | None = None  # a cascading menu (TextEdit's Format > Text)
 
     @property
     def key(self) -> str:

@@ -384,7 +384,7 @@ class Files:
             entries, base = [name], split_name(name)[0]
         target = self.fs.unique_name(folder, f"{archive or base}.{fmt}")
         out = paths.join(folder, target)
-        self.fs.write(out, f"{fmt} archive: " + ", ".join(entries))
+        self.fs.write(out, paths.archive_text(fmt, entries))
         self.touch_path(out)
         archiver = self.app.desktop.apps.get("archive_manager")
         if archiver is not None:  # its catalogue lists every archive on disk

@@ -283,10 +283,14 @@ class MailOracle(AppOracle[MailApp]):
             yield from d.choose(dlg, "save.folder", folder)
         yield d.click(dlg, "save.cancel" if self.skip_commit else "save.ok")
 
-    def _neighbour(self, win: Window, index: int) -> int:
-        """Another message of the same list: the wrong_place near miss for one-message tasks."""
-        keys = [k for k, _ in self.app.visible_messages(win)]
-        others = [int(k.split(":")[1]) for k in keys if k != f"inbox:{index}"]
+    def _neighbour(self, win: Window, index: int, unless: str | None = None) -> int:
+        """Another message of the same list: the wrong_place near miss for one-message
+        tasks; one whose ``unless`` flag is not already set, so the action applies."""
+        others = [
+            int(k.split(":")[1])
+            for k, m in self.app.visible_messages(win)
+            if k != f"inbox:{index}" and not (unless and m.get(unless))
+        ]
         if not others:
             raise OracleError("no other message to pick")
         return others[0]
@@ -297,7 +301,7 @@ class MailOracle(AppOracle[MailApp]):
         if self.skip_commit:
             return
         if self.wrong_place:
-            yield from self._select(win, self._neighbour(win, index))
+            yield from self._select(win, self._neighbour(win, index, unless="flagged"))
         if self.app.theme_name == "macos":
             yield from d.menu(win, "Message", self.app.words["flag"])
         elif self.app.theme_name == "windows":

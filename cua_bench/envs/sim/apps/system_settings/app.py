@@ -266,6 +266,7 @@ class SystemSettingsApp(App):
                 "full_name": full_name.strip() or username,
                 "username": username,
                 "account_type": "administrator" if admin else "standard",
+                "password": password,  # what the checker compares (see the template header)
             }
         )
         self.touch()

@@ -1,8 +1,9 @@
 """TextEdit / Notepad / GNOME Text Editor (row 8): documents and preferences.
 
 State (``tasks/templates/text_editor.yaml``): ``documents`` (open documents: name, text,
-modified, path) and ``preferences`` (word_wrap, font_size, font_family, status_bar:
-TextEdit's ruler, Notepad's status bar, GNOME Text Editor's line numbers). Each open
+modified, path) and ``preferences`` (word_wrap, font_size, font_family, and each look's
+own display option: ruler for TextEdit, status_bar for Notepad, line_numbers for GNOME
+Text Editor; the other two stay off). Each open
 document is a window; files live in the desktop's file system.
 """
 
@@ -36,7 +37,9 @@ class TextEditorApp(App):
                 "word_wrap": False,
                 "font_size": 13,
                 "font_family": default_font,
+                "ruler": False,
                 "status_bar": False,
+                "line_numbers": False,
             },
         }
 

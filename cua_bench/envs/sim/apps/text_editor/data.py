@@ -15,16 +15,17 @@ FONTS = [
     "Times New Roman",
 ]
 SIZES = [str(s) for s in (9, 10, 11, 12, 13, 14, 16, 18, 20, 24, 28, 36, 48)]
-TOGGLES = {  # (preference, look) -> (menu, item)
-    ("word_wrap", "macos"): ("Format", "Wrap to Window"),
-    ("word_wrap", "windows"): ("Format", "Word Wrap"),
-    ("word_wrap", "linux"): ("View", "Text Wrapping"),
-    ("status_bar", "macos"): ("Format", "Show Ruler"),
-    ("status_bar", "windows"): ("Format", "Status Bar"),
-    ("status_bar", "linux"): ("View", "Show Line Numbers"),
+TOGGLES = {  # (toggle, look) -> (preference it flips, menu path to it)
+    ("word_wrap", "macos"): ("word_wrap", ("Format", "Wrap to Window")),
+    ("word_wrap", "windows"): ("word_wrap", ("Format", "Word Wrap")),
+    ("word_wrap", "linux"): ("word_wrap", ("View", "Text Wrapping")),
+    # The status_bar template's toggle: each editor's own option, each its own key.
+    ("status_bar", "macos"): ("ruler", ("Format", "Text", "Show Ruler")),
+    ("status_bar", "windows"): ("status_bar", ("View", "Status Bar")),
+    ("status_bar", "linux"): ("line_numbers", ("View", "Show Line Numbers")),
 }
-FONT_ITEMS = {
-    "macos": ("Format", "Show Fonts"),
+FONT_ITEMS = {  # look -> menu path to the font dialog
+    "macos": ("Format", "Font", "Show Fonts"),
     "windows": ("Format", "Font…"),
     "linux": ("View", "Font…"),
 }

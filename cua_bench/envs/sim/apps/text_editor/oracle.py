@@ -233,7 +233,7 @@ class TextEditorOracle(AppOracle[TextEditorApp]):
         win = yield from self._ready()
         if self.skip_commit:  # the near miss here: the neighbouring option
             key = "status_bar" if key == "word_wrap" else "word_wrap"
-        yield from self.d.menu(win, *TOGGLES[(key, self.app.theme_name)])
+        yield from self.d.menu(win, *TOGGLES[(key, self.app.theme_name)][1])
 
     def _font(self, *, size: int | None = None, family: str | None = None) -> Steps:
         d = self.d

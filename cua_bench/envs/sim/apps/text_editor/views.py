@@ -52,29 +52,48 @@ def menus(cmd: EditorCommands, win: Window, prefs: dict[str, Any]) -> list[Menu]
             shortcut=("mod", "h") if theme != "macos" else ("mod", "alt", "f"),
         ),
     ]
-    menu_title, wrap = TOGGLES[("word_wrap", theme)]
-    bar = TOGGLES[("status_bar", theme)][1]
-    font_item = MenuItem(
-        FONT_ITEMS[theme][1],
-        action=lambda: cmd.font_dialog(win),
-        shortcut=("mod", "t") if theme == "macos" else None,
-    )
-    view = Menu(
-        menu_title,
-        [
-            MenuItem(wrap, action=lambda: cmd.toggle("word_wrap"), checked=prefs.get("word_wrap")),
-            MenuItem(bar, action=lambda: cmd.toggle("status_bar"), checked=prefs.get("status_bar")),
-            font_item,
-        ],
-    )
-    return [Menu("File", file_items), Menu("Edit", edit_items), view]
+    top: dict[str, list[MenuItem]] = {}
+
+    def place(path: tuple[str, ...], item: MenuItem) -> None:
+        """``item`` at ``path`` (menu, [submenu,] label), keeping first-use order."""
+        items = top.setdefault(path[0], [])
+        if len(path) == 3:
+            sub = next((i for i in items if i.label == path[1] and i.submenu is not None), None)
+            if sub is None:
+                sub = MenuItem(path[1], submenu=[])
+                items.append(sub)
+            assert sub.submenu is not None
+            sub.submenu.append(item)
+        else:
+            items.append(item)
+
+    def toggle(name: str) -> None:
+        key, path = TOGGLES[(name, theme)]
+        place(path, MenuItem(path[-1], action=lambda: cmd.toggle(key), checked=prefs.get(key)))
+
+    font_path = FONT_ITEMS[theme]
+    if theme == "macos":  # TextEdit's Format menu: Font ▸, Text ▸, Wrap to Window
+        font_item = MenuItem(
+            font_path[-1], action=lambda: cmd.font_dialog(win), shortcut=("mod", "t")
+        )
+        place(font_path, font_item)
+        toggle("status_bar")
+        toggle("word_wrap")
+    else:  # Notepad: Format (Word Wrap, Font…), View (Status Bar); GNOME: View
+        toggle("word_wrap")
+        place(font_path, MenuItem(font_path[-1], action=lambda: cmd.font_dialog(win)))
+        toggle("status_bar")
+    return [Menu("File", file_items), Menu("Edit", edit_items)] + [
+        Menu(title, items) for title, items in top.items()
+    ]
 
 
 def document(win: Window, doc: dict[str, Any], prefs: dict[str, Any]) -> Widget:
-    """The editor area of ``doc``'s window, with the look's ruler / status bar / line
-    numbers row when ``status_bar`` is on. Typing edits ``doc`` and marks it modified."""
+    """The editor area of ``doc``'s window, with the look's ruler (TextEdit), status bar
+    (Notepad) or line numbers row (GNOME Text Editor) when that look's preference is on.
+    Typing edits ``doc`` and marks it modified."""
     c = win.content()
-    bar = 24 if prefs.get("status_bar") else 0
+    bar = 24 if prefs.get(TOGGLES[("status_bar", win.theme.name)][0]) else 0
 
     def changed(text: str) -> None:
         doc["text"] = text

@@ -15,7 +15,6 @@ from cua_bench.envs.sim.apps.file_manager.views.menus import (
     background_menu,
     context_menu,
     sort_items,
-    submenu,
     view_items,
 )
 from cua_bench.envs.sim.apps.file_manager.widgets import EditField, Link, MenuButton, ToolButton
@@ -328,7 +327,7 @@ def _toolbar_windows(cmd: FileManagerCommands, win: Window, bar: Rect, side_w: i
             lambda: [
                 *view_items(cmd),
                 MenuItem("Compact view", separator_before=True),
-                MenuItem("Show", action=submenu(win, show)),
+                MenuItem("Show", submenu=show),
             ],
         ),
         MenuButton("fm.cmd.more", Rect(x + 152, y2, 40, 28), "⋯", lambda: _more_items(cmd, win)),
