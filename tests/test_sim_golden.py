@@ -40,44 +40,6 @@ def recomputed(request):
         return dict(zip(wanted, pool.map(app_record, wanted), strict=True))
 
 
-# Generator 1.1, before its golden file is regenerated: the sim's menus now have the
-# paths instructions quote, which changes these episodes' frames on purpose (and only
-# these). Tasks that changed (new ids) are compared in the next commit's regenerated file.
-MENU_CHANGES = {
-    **dict.fromkeys(
-        [
-            ("text_editor", t, "windows")
-            for t in (
-                "append_line",
-                "date_heading",
-                "delete_line",
-                "list_one_per_line",
-                "note_to_person",
-                "save_copy_as",
-                "two_line_address",
-            )
-        ]
-        + [
-            ("reminders", "items_from_file", "windows"),
-            ("sticky_notes", "save_as_text_file", "windows"),
-        ],
-        "Notepad's menu row has View (View > Status bar)",
-    ),
-    **dict.fromkeys(
-        [
-            ("text_editor", t, o)
-            for t in ("font_family", "font_size", "word_wrap_on")
-            for o in ("macos", "windows", "linux")
-        ],
-        "TextEdit Format > Font / Text submenus, Notepad View, GNOME Text Editor View menu",
-    ),
-    **dict.fromkeys(
-        [("file_manager", t, "windows") for t in ("change_view", "show_hidden_files")],
-        "File Explorer's View > Show is a submenu",
-    ),
-}
-
-
 @pytest.mark.parametrize("app", sorted(SUPPORTED_APPS))
 def test_oracle_frames_match_golden(app, golden, recomputed):
     want, got = golden[app], recomputed[app]
@@ -85,12 +47,6 @@ def test_oracle_frames_match_golden(app, golden, recomputed):
     changed = []
     for key in sorted(want):
         w, g = want[key], got[key]
-        if w["task_id"] != g["task_id"]:
-            continue  # a revised task: its text, setup or checker changed
-        template, os_name, _seed = key.split("/")
-        if (app, template, os_name) in MENU_CHANGES:
-            assert w["frames"] != g["frames"], f"{key}: listed as changed but is not"
-            continue
         if w == g:
             continue
         if w["success"] != g["success"]:
