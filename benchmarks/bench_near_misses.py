@@ -78,6 +78,7 @@ def measure(apps: list[str] | None, seed: int, max_steps: int) -> dict[str, dict
         start = frame_and_masks(env)
         solved, ok = final_frame(env, OraclePolicy(), task, seed, max_steps)
         missed, nm_ok = final_frame(env, near_miss, task, seed, max_steps)
+        row[f"mode:{near_miss.chosen}"] = row.get(f"mode:{near_miss.chosen}", 0) + 1
         if near_miss.chosen is None:  # no honest near miss for this task: not one
             row["no_mode"] += 1
         elif nm_ok:
@@ -145,13 +146,23 @@ def main() -> None:
             cmd, env=env, cwd=tempfile.gettempdir(), capture_output=True, text=True, check=True
         )
         results = {str(args.compare_with): json.loads(done.stdout), **results}
-    Console().print(
+    console = Console(width=200)
+    console.print(
         table(
             f"near misses on the sim calibration split (seed {args.seed}, "
             f"--max-steps {args.max_steps})",
             results,
         )
     )
+    for name, res in results.items():
+        modes: dict[str, int] = defaultdict(int)
+        for row in res.values():
+            for key, n in row.items():
+                if key.startswith("mode:"):
+                    modes[key[5:]] += n
+        total = sum(modes.values())
+        shares = ", ".join(f"{m} {pct(n, total)}" for m, n in sorted(modes.items()))
+        console.print(f"near-miss modes played ({name}): {shares}")
 
 
 if __name__ == "__main__":
