@@ -33,12 +33,3 @@ pools:
     - Parking is available behind the building.
     - Tickets go on sale next Monday at 9 AM.
   words: [budget, deadline, invoice, draft, vacation, agenda, prototype, summary, contract, schedule, warranty, receipt]
-  replacements:
-    - {old: colour, new: color}
-    - {old: Monday, new: Tuesday}
-    - {old: 2025, new: "2026"}
-    - {old: Acme, new: Contoso}
-    - {old: draft, new: final}
-    - {old: teh, new: the}
-    - {old: Sept, new: September}
-    - {old: approx., new: approximately}
