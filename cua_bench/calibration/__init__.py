@@ -1,0 +1,68 @@
+"""The statistics of judge calibration (DESIGN.md section 3): error rates with
+intervals, ``--from-confusion`` parsing, reward corrections, empirical-Bayes shrinkage
+and task-level bootstraps. Pure functions; no I/O, no CLI.
+"""
+
+from cua_bench.calibration.bootstrap import (
+    BootstrapRates,
+    bootstrap_episodes,
+    bootstrap_tasks,
+    task_counts,
+)
+from cua_bench.calibration.confusion import (
+    FRACTION_TOLERANCE,
+    PER_CLASS_ROWS_ASSUMPTION,
+    ConfusionSpec,
+    parse_confusion,
+    rates_from_confusion,
+)
+from cua_bench.calibration.correct import (
+    correct_with,
+    corrected_reward,
+    raw_scaled_reward,
+    soft_corrected_reward,
+)
+from cua_bench.calibration.rates import (
+    CalibrationError,
+    Interval,
+    JudgeRates,
+    RateEstimate,
+    beta_interval,
+    judge_rates,
+    wilson_interval,
+)
+from cua_bench.calibration.shrinkage import (
+    Shrinkage,
+    ShrunkJudgeRates,
+    ShrunkRate,
+    shrink_judge_rates,
+    shrink_rates,
+)
+
+__all__ = [
+    "FRACTION_TOLERANCE",
+    "PER_CLASS_ROWS_ASSUMPTION",
+    "BootstrapRates",
+    "CalibrationError",
+    "ConfusionSpec",
+    "Interval",
+    "JudgeRates",
+    "RateEstimate",
+    "Shrinkage",
+    "ShrunkJudgeRates",
+    "ShrunkRate",
+    "beta_interval",
+    "bootstrap_episodes",
+    "bootstrap_tasks",
+    "correct_with",
+    "corrected_reward",
+    "judge_rates",
+    "parse_confusion",
+    "rates_from_confusion",
+    "raw_scaled_reward",
+    "shrink_judge_rates",
+    "shrink_rates",
+    "soft_corrected_reward",
+    "task_counts",
+    "wilson_interval",
+]
