@@ -38,8 +38,9 @@ SCHEMA_VERSION = 2
 """Version of the record layouts below. Bump it, and register an upgrade in
 ``UPGRADES``, whenever a change would make an old file read differently.
 
-History: 1, the first layout; 2, ``Episode.success_visible`` (null in older files) and
-``TaskJudgeability.near_misses`` / ``near_misses_dropped`` (empty in older files)."""
+History: 1, the first layout; 2, ``Episode.success_visible``, ``checks_passed`` and
+``checks_total`` (null in older files) and ``TaskJudgeability.near_misses`` /
+``near_misses_dropped`` (empty in older files)."""
 
 VERSION_KEY = b"cua_bench.schema_version"
 RECORD_KEY = b"cua_bench.record"
@@ -308,6 +309,19 @@ class Episode(Record):
         "never from this episode; null when the environment cannot tell (an environment "
         "without judgeability, a task its oracle could not solve, an error episode) and in "
         "logs written before schema version 2.",
+        default=None,
+    )
+    checks_passed: int | None = doc(
+        "How many of the checker's top-level checks pass on the final state: for a checker "
+        "of kind `all`, its checks that pass; for any other checker, 1 or 0. With "
+        "checks_total it tells a near miss (one check short) from a far miss; null when the "
+        "environment does not count checks, on error episodes, and in logs written before "
+        "schema version 2.",
+        default=None,
+    )
+    checks_total: int | None = doc(
+        "How many top-level checks the checker has: the number of checks of an `all`, 1 "
+        "for any other checker; null when checks_passed is.",
         default=None,
     )
     started_at: str | None = doc("ISO 8601 UTC time the episode started.", default=None)
@@ -666,16 +680,34 @@ def _add_null_column(name: str, type_: pa.DataType) -> Upgrade:
     return step
 
 
+def _chain(*steps: Upgrade) -> Upgrade:
+    """One upgrade step made of several, run in order."""
+
+    def step(table: pa.Table) -> pa.Table:
+        for one in steps:
+            table = one(table)
+        return table
+
+    step.__doc__ = " ".join(s.__doc__ or "" for s in steps)
+    return step
+
+
 UPGRADES: dict[tuple[str, int], Upgrade] = {
-    # 1 -> 2: episodes record success_visible; older logs cannot tell, so null
-    ("episode", 1): _add_null_column("success_visible", pa.bool_()),
+    # 1 -> 2: episodes record success_visible and their check counts; older logs cannot
+    # tell, so null
+    ("episode", 1): _chain(
+        _add_null_column("success_visible", pa.bool_()),
+        _add_null_column("checks_passed", pa.int64()),
+        _add_null_column("checks_total", pa.int64()),
+    ),
 }
 """(record name, version v) -> function taking a table at version v to version v + 1.
 
 A record with no entry for a version needs no step: its files read as they are, and
 fields added with a default are filled by :func:`conform` (nulls, read back as the
 field's empty value). An explicit step documents a change and runs on the columns read
-(``("episode", 1)`` adds ``success_visible`` as nulls). Register one for renames, splits
+(``("episode", 1)`` adds ``success_visible``, ``checks_passed`` and ``checks_total`` as
+nulls). Register one for renames, splits
 and value changes."""
 
 

@@ -72,10 +72,19 @@ def _norm_path(path: str) -> str:
 
 @dataclass(frozen=True)
 class CheckResult:
-    """Outcome of a checker: ``success`` and a one-line ``detail`` saying why."""
+    """Outcome of a checker: ``success`` and a one-line ``detail`` saying why.
+
+    ``checks_passed`` / ``checks_total`` count the top-level checks: for a checker of
+    kind ``all``, how many of its checks pass and how many there are; for any other
+    checker (one check, ``any``, ``not``), 1 or 0 of 1. They tell a near miss (one check
+    short of success) from a far miss. :func:`evaluate` always sets them; None only on
+    the results of nested checks.
+    """
 
     success: bool
     detail: str
+    checks_passed: int | None = None
+    checks_total: int | None = None
 
 
 def normalize_text(value: Any) -> str:
@@ -185,7 +194,15 @@ def evaluate(spec: dict[str, Any], state: CheckState) -> CheckResult:
     Raises ``pydantic.ValidationError`` for an invalid spec.
     """
     normalized = parse_checker(spec).model_dump(exclude_none=True)
-    return _evaluate(normalized, state)
+    if normalized["kind"] != "all":
+        res = _evaluate(normalized, state)
+        return CheckResult(res.success, res.detail, int(res.success), 1)
+    # every check of an `all` is evaluated (not only up to the first failure) to count them
+    results = [_evaluate(sub, state) for sub in normalized["checks"]]
+    passed = sum(r.success for r in results)
+    failed = [r for r in results if not r.success]
+    detail = failed[0].detail if failed else "all checks pass"
+    return CheckResult(not failed, detail, passed, len(results))
 
 
 def _evaluate(spec: dict[str, Any], state: CheckState) -> CheckResult:

@@ -3,7 +3,9 @@
 Every step's screenshot is the observation the action was chosen from; the episode's
 final screenshot is the observation after the last action (the frame judges see). An
 exception from the environment ends the episode as ``error`` with its message, so a run
-goes on and such episodes are never scored. ``success_visible`` (does the task's success
+goes on and such episodes are never scored. ``checks_passed`` / ``checks_total`` come
+from the environment's ``info`` (None when it gives none, and on error episodes).
+``success_visible`` (does the task's success
 show on the final frame at all) comes from a judgeability table or the environment's hook,
 after the episode's clock has stopped (:mod:`cua_bench.rollout.judgeability`).
 """
@@ -71,6 +73,8 @@ def run_episode(
     steps: list[Step] = []
     started = _now()
     outcome, error, success, detail = "truncated", None, None, None
+    passed: int | None = None
+    total: int | None = None
     final: bytes | None = None
     try:
         obs, info = env.reset(seed=seed, options={"task": task})
@@ -106,6 +110,7 @@ def run_episode(
                 break
         final = png_bytes(obs["screenshot"])
         success, detail = info.get("success"), info.get("success_detail")
+        passed, total = info.get("checks_passed"), info.get("checks_total")
     except EpisodeInterrupted:
         raise
     except Exception as err:  # the environment failed: record it, never score it
@@ -135,6 +140,8 @@ def run_episode(
         error=error,
         success=success if outcome != "error" else None,
         success_detail=detail,
+        checks_passed=passed if outcome != "error" else None,
+        checks_total=total if outcome != "error" else None,
         success_visible=visible,
         started_at=started,
         ended_at=ended,

@@ -21,7 +21,7 @@ import gymnasium
 import numpy as np
 from PIL import Image
 
-from cua_bench.checkers import evaluate
+from cua_bench.checkers import CheckResult, evaluate
 from cua_bench.envs.sim.apps import SUPPORTED_APPS
 from cua_bench.envs.sim.desktop import Desktop
 from cua_bench.envs.sim.judgeability import judge_task
@@ -219,10 +219,15 @@ class SimDesktopEnv(gymnasium.Env):
 
     def check(self) -> tuple[bool | None, str | None]:
         """(success, detail) of the task's checker on the current state."""
+        result = self.check_result()
+        return (None, None) if result is None else (result.success, result.detail)
+
+    def check_result(self) -> CheckResult | None:
+        """The task's checker on the current state, with its check counts
+        (``checks_passed`` / ``checks_total``); None when the task has no checker."""
         if self.task is None or self.task.checker is None:
-            return None, None
-        result = evaluate(self.task.checker, self.state())
-        return result.success, result.detail
+            return None
+        return evaluate(self.task.checker, self.state())
 
     def _observation(self) -> dict[str, Any]:
         return {
@@ -231,13 +236,15 @@ class SimDesktopEnv(gymnasium.Env):
         }
 
     def _info(self, event: str) -> dict[str, Any]:
-        success, detail = self.check()
+        result = self.check_result()
         return {
             "task_id": self.task.task_id if self.task else None,
             "look": self.desktop.theme.name if self.desktop else None,
             "step": self.steps,
             "event": event,
-            "success": success,
-            "success_detail": detail,
+            "success": None if result is None else result.success,
+            "success_detail": None if result is None else result.detail,
+            "checks_passed": None if result is None else result.checks_passed,
+            "checks_total": None if result is None else result.checks_total,
             "agent_ended": self.desktop.terminated if self.desktop else None,
         }

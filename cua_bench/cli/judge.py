@@ -1,0 +1,213 @@
+"""``cua-bench judge``: append a judge's verdicts to trajectory logs, resumably."""
+
+from __future__ import annotations
+
+import time
+import warnings
+from datetime import datetime, timezone
+from pathlib import Path
+from typing import Any
+
+import click
+from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
+
+from cua_bench.errors import CuaBenchError
+
+
+@click.command("judge")
+@click.option(
+    "--logs",
+    type=click.Path(path_type=Path),
+    required=True,
+    help="Log directory written by `cua-bench rollout`.",
+)
+@click.option("--judge", "judge_name", required=True, help="Registered judge, e.g. simulated.")
+@click.option(
+    "--judge-arg",
+    "judge_args",
+    multiple=True,
+    metavar="KEY=VALUE",
+    help="Judge argument, repeatable (simulated: e_plus=0.174, e_minus.macos=0.125, "
+    "e_minus.app.notes=0.3, near_miss_e_minus=0.5, soft=true, seed=N).",
+)
+@click.option("--seed", type=int, default=None, help="The judge's seed (its seed= argument).")
+@click.option(
+    "--split",
+    type=click.Choice(["calibration", "rl_train", "rl_test", "any"]),
+    default="calibration",
+    show_default=True,
+    help="Judge only episodes of tasks in this split (any: every episode).",
+)
+@click.option(
+    "--batch-size",
+    type=click.IntRange(1),
+    default=64,
+    show_default=True,
+    help="Episodes per judge call; each batch's verdicts are written as they come.",
+)
+def judge(
+    logs: Path,
+    judge_name: str,
+    judge_args: tuple[str, ...],
+    seed: int | None,
+    split: str,
+    batch_size: int,
+) -> None:
+    """Append verdicts for every episode that has none from this judge and frame.
+
+    The verdict key is (episode id, judge id, judged frame); the judge id hashes the
+    judge's whole identity (model, prompt, arguments). A second run appends nothing, and a
+    run killed mid-way is completed by running it again. Error episodes are counted and
+    skipped. The `simulated` judge is a simulation: it flips the environment's ground
+    truth at the given rates and never looks at a frame.
+
+    \b
+    Examples:
+      cua-bench judge --logs logs/calib --judge simulated \\
+        --judge-arg e_plus=0.174 --judge-arg e_minus=0.125 --seed 1
+      cua-bench judge --logs logs/calib --judge simulated --judge-arg e_plus.linux=0.52 \\
+        --judge-arg near_miss_e_minus=0.5 --judge-arg soft=true --split any
+    """
+    from cua_bench.judges import make_judge
+    from cua_bench.logs import LogReader, UnverifiedLogWarning
+
+    warnings.simplefilter("ignore", UnverifiedLogWarning)
+    if not logs.is_dir():
+        raise CuaBenchError(f"--logs {logs}: no such log directory")
+    judge_obj = make_judge(judge_name, judge_args, seed=seed)
+    judge_id = judge_obj.judge_id()
+    reader = LogReader(logs)
+    plan = plan_episodes(reader, judge_id, split)
+    ids = [r["episode_id"] for r in plan["todo"]]
+    frames = _frames(reader, ids) if judge_obj.needs_frames and ids else {}
+    counts = {"judged": 0, "yes": 0, "abstain": 0}
+    with Progress(
+        TextColumn("[bold]judge"),
+        BarColumn(),
+        MofNCompleteColumn(),
+        TextColumn("{task.fields[rate]} verdicts/s  yes-rate {task.fields[yes]}"),
+        TimeElapsedColumn(),
+        transient=False,
+    ) as progress:
+        bar = progress.add_task("judge", total=len(plan["todo"]), rate="0.0", yes="-")
+        start = time.perf_counter()
+        for lo in range(0, len(plan["todo"]), batch_size):
+            rows = plan["todo"][lo : lo + batch_size]
+            written = judge_batch(logs, judge_obj, judge_id, rows, frames)
+            counts["judged"] += len(written)
+            counts["yes"] += sum(v.verdict == "yes" for v in written)
+            counts["abstain"] += sum(v.verdict == "abstain" for v in written)
+            elapsed = time.perf_counter() - start
+            progress.update(
+                bar,
+                advance=len(written),
+                rate=f"{counts['judged'] / max(elapsed, 1e-9):.1f}",
+                yes=_rate_text(counts),
+            )
+    click.echo(
+        f"judge {judge_id} on {logs} (split {split}): {counts['judged']} judged, "
+        f"{plan['already']} skipped as already judged, {plan['errors']} error episode(s) "
+        f"skipped, {plan['other_split']} in other splits; yes-rate "
+        f"{_rate_text(counts)} ({counts['yes']} yes, {counts['abstain']} abstain)"
+    )
+    if getattr(judge_obj, "name", "") == "simulated":
+        click.echo("note: the simulated judge is a simulation (ground truth flipped at set rates)")
+
+
+def _rate_text(counts: dict[str, int]) -> str:
+    """Share of yes among the non-abstaining verdicts written ('-' when there are none)."""
+    decided = counts["judged"] - counts["abstain"]
+    return f"{counts['yes'] / decided:.3f}" if decided else "-"
+
+
+def plan_episodes(reader: Any, judge_id: str, split: str) -> dict[str, Any]:
+    """Episodes left to judge (rows without screenshots), and what was skipped."""
+    from cua_bench.judges import FINAL_FRAME
+
+    columns = ["episode_id", "task", "outcome", "success", "checks_passed", "checks_total"]
+    episodes = reader.episodes_table(columns).to_pylist()
+    verdicts = reader.table("verdicts", ["episode_id", "judge_id", "judged_frame"])
+    done = {
+        (e, j, f)
+        for e, j, f in zip(
+            verdicts.column("episode_id").to_pylist(),
+            verdicts.column("judge_id").to_pylist(),
+            verdicts.column("judged_frame").to_pylist(),
+            strict=True,
+        )
+    }
+    plan: dict[str, Any] = {"todo": [], "already": 0, "errors": 0, "other_split": 0}
+    for row in episodes:
+        if split != "any" and row["task"]["split"] != split:
+            plan["other_split"] += 1
+        elif row["outcome"] == "error":
+            plan["errors"] += 1
+        elif (row["episode_id"], judge_id, FINAL_FRAME) in done:
+            plan["already"] += 1
+        else:
+            plan["todo"].append(row)
+    return plan
+
+
+def _frames(reader: Any, ids: list[str]) -> dict[str, bytes | None]:
+    """Final screenshots of the episodes ``ids`` (read once, only for judges that look)."""
+    import pyarrow as pa
+    import pyarrow.compute as pc
+
+    table = reader.episodes_table(["episode_id", "final_screenshot"])
+    wanted = pa.array(ids, type=pa.string())
+    table = table.filter(pc.is_in(table.column("episode_id"), value_set=wanted))
+    shots = pc.struct_field(table.column("final_screenshot"), "bytes").to_pylist()
+    return dict(zip(table.column("episode_id").to_pylist(), shots, strict=True))
+
+
+def judge_batch(
+    logs: Path, judge_obj: Any, judge_id: str, rows: list[dict], frames: dict[str, Any]
+) -> list:
+    """Judge one batch of episode rows and append their verdicts (one shard, written
+    through a partial file renamed when complete: a kill leaves earlier batches whole)."""
+    from cua_bench.judges import FINAL_FRAME, JudgeInput
+    from cua_bench.logs import append_verdicts
+    from cua_bench.schema import Verdict
+
+    inputs = [
+        JudgeInput(
+            episode_id=r["episode_id"],
+            instruction=r["task"]["instruction"],
+            os=r["task"]["os"],
+            frames=[frames[r["episode_id"]]] if frames.get(r["episode_id"]) else [],
+            app=r["task"]["app"],
+            success=r["success"],
+            checks_passed=r["checks_passed"],
+            checks_total=r["checks_total"],
+        )
+        for r in rows
+    ]
+    outputs = judge_obj.judge(inputs)
+    if len(outputs) != len(inputs):
+        raise CuaBenchError(
+            f"judge {judge_id} returned {len(outputs)} verdict(s) for {len(inputs)} episode(s)"
+        )
+    identity = judge_obj.identity()
+    now = datetime.now(timezone.utc).isoformat(timespec="milliseconds")
+    verdicts = [
+        Verdict(
+            episode_id=item.episode_id,
+            judge_id=identity.judge_id(),
+            judge=identity,
+            verdict=out.verdict,
+            probability=out.probability,
+            raw_output=out.raw_output,
+            judged_frame=FINAL_FRAME,
+            created_at=now,
+        )
+        for item, out in zip(inputs, outputs, strict=True)
+    ]
+    for v in verdicts:
+        if v.judge_id != judge_obj.judge_id() or v.judge_id != judge_id:
+            raise CuaBenchError(
+                f"verdict of episode {v.episode_id}: judge_id {v.judge_id} is not the "
+                f"judge's id {judge_obj.judge_id()} (its identity changed during the run)"
+            )
+    append_verdicts(logs, verdicts)
+    return verdicts
