@@ -319,15 +319,7 @@ def test_judge_cli_refusals_are_one_line_and_exit_2(tmp_path, extra, message):
 def test_kill_9_mid_run_leaves_readable_logs_and_a_rerun_completes(tmp_path):
     logs = tmp_path / "logs"
     write_logs(logs, 60)
-    proc = subprocess.Popen(
-        [sys.executable, str(TESTS / "slowjudge.py"), "judge", "--logs", str(logs)]
-        + ["--judge", "slow-simulated", "--judge-arg", "e_plus=0.2", "--judge-arg"]
-        + ["e_minus=0.1", "--batch-size", "5"],
-        env={**os.environ, "CUA_TEST_JUDGE_SLEEP": "0.15"},
-        stdout=subprocess.DEVNULL,
-        stderr=subprocess.PIPE,
-        start_new_session=True,
-    )
+    proc = start_slow_judge(logs)
     try:
         deadline = time.monotonic() + 30
         while len(LogReader(logs).table("verdicts", ["episode_id"])) < 10:
@@ -347,6 +339,56 @@ def test_kill_9_mid_run_leaves_readable_logs_and_a_rerun_completes(tmp_path):
     assert f"{60 - partial} judged, {partial} skipped as already judged" in rerun.stdout
     verdicts = LogReader(logs).table("verdicts", ["episode_id"]).column("episode_id")
     assert len(verdicts) == 60 == len(set(verdicts.to_pylist()))
+
+
+def start_slow_judge(logs: Path) -> subprocess.Popen:
+    return subprocess.Popen(
+        [sys.executable, str(TESTS / "slowjudge.py"), "judge", "--logs", str(logs)]
+        + ["--judge", "slow-simulated", "--judge-arg", "e_plus=0.2", "--judge-arg"]
+        + ["e_minus=0.1", "--batch-size", "5"],
+        env={**os.environ, "CUA_TEST_JUDGE_SLEEP": "0.15"},
+        stdout=subprocess.DEVNULL,
+        stderr=subprocess.PIPE,
+        text=True,
+        start_new_session=True,
+    )
+
+
+def test_ctrl_c_stops_with_one_line_and_whole_batches_and_a_rerun_completes(tmp_path):
+    logs = tmp_path / "logs"
+    write_logs(logs, 60)
+    proc = start_slow_judge(logs)
+    try:
+        deadline = time.monotonic() + 30
+        while len(LogReader(logs).table("verdicts", ["episode_id"])) < 10:
+            assert proc.poll() is None, proc.stderr.read()
+            assert time.monotonic() < deadline
+            time.sleep(0.02)
+        os.kill(proc.pid, signal.SIGINT)
+        _out, err = proc.communicate(timeout=10)
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+    assert proc.returncode == 130
+    assert err.strip().splitlines() == ["error: interrupted"]
+    partial = len(LogReader(logs).verdicts())
+    assert 10 <= partial < 60 and partial % 5 == 0  # only whole batches were written
+    rerun = run_cli("judge", "--logs", str(logs), *ARGS)
+    assert rerun.returncode == 0, rerun.stderr
+    assert f"{60 - partial} judged, {partial} skipped as already judged" in rerun.stdout
+
+
+def test_a_damaged_log_is_one_line_naming_the_shard_and_exit_2(tmp_path):
+    logs = tmp_path / "logs"
+    write_logs(logs, 4)
+    shard = next((logs / "episodes").iterdir())
+    data = bytearray(shard.read_bytes())
+    data[len(data) // 2 : len(data) // 2 + 64] = bytes(64)  # zero a run inside a batch
+    shard.write_bytes(bytes(data))
+    res = run_cli("judge", "--logs", str(logs), *ARGS)
+    assert res.returncode == 2, res.stderr
+    assert len(res.stderr.strip().splitlines()) == 1 and shard.name in res.stderr
+    assert not (logs / "verdicts").exists() or not any((logs / "verdicts").iterdir())
 
 
 def test_rollout_then_judge_end_to_end(tmp_path, task_dir):

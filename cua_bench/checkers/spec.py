@@ -47,6 +47,13 @@ def _check_file_path(value: str) -> str:
     return value
 
 
+def _texts(value: Any) -> Any:
+    """One text or a list of them, as a list of texts (None stays None)."""
+    if value is None:
+        return None
+    return [_text(v) for v in (value if isinstance(value, list) else [value])]
+
+
 def _check_state_path(value: str) -> str:
     if not STATE_PATH.match(value):
         raise ValueError(
@@ -87,13 +94,7 @@ class FileContent(_Spec):
     match: Literal["normalized", "exact"] = "normalized"
     _path = field_validator("path")(_check_file_path)
 
-    @field_validator("contains", "not_contains", mode="before")
-    @classmethod
-    def _one_or_many(cls, value: Any) -> Any:
-        if value is None:
-            return None
-        items = value if isinstance(value, list) else [value]
-        return [_text(v) for v in items]
+    _one_or_many = field_validator("contains", "not_contains", mode="before")(_texts)
 
     @field_validator("equals", "starts_with", "ends_with", mode="before")
     @classmethod
@@ -117,12 +118,7 @@ class ArchiveCheck(_Spec):
     match: Literal["normalized", "exact"] = "normalized"
     _path = field_validator("path")(_check_file_path)
 
-    @field_validator("contains", "not_contains", mode="before")
-    @classmethod
-    def _one_or_many(cls, value: Any) -> Any:
-        if value is None:
-            return None
-        return [_text(v) for v in (value if isinstance(value, list) else [value])]
+    _one_or_many = field_validator("contains", "not_contains", mode="before")(_texts)
 
 
 Scalar = str | int | float | bool | None

@@ -41,6 +41,13 @@ def frames_match(a: np.ndarray, b: np.ndarray, masks: list[Rect]) -> bool:
     return bool(np.array_equal(a, b))
 
 
+def committing_step(passed: list[bool]) -> int | None:
+    """Index of the committing action: the last one after which the checker turned
+    true (``passed[i]``: the checker after action i); None when it never did."""
+    turned = [i for i, ok in enumerate(passed) if ok and (i == 0 or not passed[i - 1])]
+    return turned[-1] if turned else None
+
+
 def judge_task(task: Task, seed: int, *, env: Any) -> TaskJudgeability:
     """``success_visible`` of ``task`` on the simulated desktop ``env`` (a
     ``SimDesktopEnv``, typed loosely because the environment's ``success_visible`` hook
@@ -69,8 +76,7 @@ def judge_task(task: Task, seed: int, *, env: Any) -> TaskJudgeability:
     }
     if not passed or not passed[-1]:
         return TaskJudgeability(**row, detail="the oracle did not solve the task")
-    turned = [i for i, ok in enumerate(passed) if ok and (i == 0 or not passed[i - 1])]
-    commit = turned[-1]
+    commit = committing_step(passed)
     solved, solved_masks = frame_and_masks(env)
     env.reset(seed=seed, options={"task": task})
     for i, action in enumerate(actions):

@@ -27,14 +27,14 @@ import itertools
 import json
 import random
 from collections.abc import Iterable
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from typing import Any
 
 import numpy as np
 
 from cua_bench.envs.sim.env import SimDesktopEnv
 from cua_bench.envs.sim.geometry import Rect
-from cua_bench.envs.sim.judgeability import frame_and_masks, frames_match
+from cua_bench.envs.sim.judgeability import committing_step, frame_and_masks, frames_match
 from cua_bench.envs.sim.oracle import Driver, OracleError
 from cua_bench.schema import Action, Task
 from cua_bench.tasks.generate import stable_seed
@@ -60,6 +60,8 @@ class Trial:
     outcome: str
     actions: tuple[Action, ...]
     detail: str | None = None
+    frame: Frame | None = field(default=None, compare=False, repr=False)
+    """The final frame and its masks, kept only until the trial is classified."""
 
     @property
     def honest(self) -> bool:
@@ -119,7 +121,8 @@ class NearMissScreen:
         if solved.outcome != "succeeds":
             out.detail = "the oracle does not solve the task: nothing to miss"
             return out
-        success = self._last_frame
+        success = solved.frame
+        assert success is not None
         app = desk.apps[task.app]
         rng = random.Random(stable_seed(seed, "near-miss", task.task_id))
         modes = [*app.near_misses, "wrong_value"]
@@ -184,22 +187,22 @@ class NearMissScreen:
         _obs, _r, terminated, _truncated, _info = self.scratch.step(action)
         return terminated or (self.max_steps is not None and self.scratch.steps >= self.max_steps)
 
-    def _ending(self, mode: str, actions: list[Action], detail: str | None = None) -> Trial:
-        self._last_frame = frame_and_masks(self.scratch)
+    def _ending(self, mode: str, actions: list[Action]) -> Trial:
         ok = self.scratch.check()[0] is True
-        return Trial(mode, "succeeds" if ok else "pending", tuple(actions), detail)
+        outcome = "succeeds" if ok else "pending"
+        return Trial(mode, outcome, tuple(actions), frame=frame_and_masks(self.scratch))
 
     def _classify(self, trial: Trial, start: Frame, success: Frame) -> Trial:
-        if trial.outcome != "pending":
-            return trial
-        (frame, masks) = self._last_frame
+        if trial.outcome != "pending" or trial.frame is None:
+            return replace(trial, frame=None)
+        frame, masks = trial.frame
         if frames_match(frame, success[0], masks + success[1]):
             outcome = "identical_to_success"
         elif frames_match(frame, start[0], masks + start[1]):
             outcome = "start_frame"
         else:
             outcome = "near_miss"
-        return Trial(trial.mode, outcome, trial.actions, trial.detail)
+        return replace(trial, outcome=outcome, frame=None)
 
     def _wrong_values(
         self, task: Task, seed: int, rng: random.Random, start: Frame, success: Frame
@@ -215,8 +218,9 @@ class NearMissScreen:
         for candidate in ranked[: self.max_wrong_values]:
             trial = self._run(task, seed, candidate.task, None)
             detail = f"{candidate.slot}={candidate.value!r}"
-            trial = Trial("wrong_value", trial.outcome, trial.actions, detail)
-            trial = self._classify(trial, start, success)
+            trial = self._classify(
+                replace(trial, mode="wrong_value", detail=detail), start, success
+            )
             trials.append(trial)
             if trial.honest:
                 break
@@ -231,13 +235,12 @@ class NearMissScreen:
         for action in solved.actions:
             self._step(action)
             passed.append(self.scratch.check()[0] is True)
-        turned = [i for i, ok in enumerate(passed) if ok and (i == 0 or not passed[i - 1])]
-        if not turned:
+        commit = committing_step(passed)
+        if commit is None:
             return Trial(FALLBACK_MODE, "gave_up", (), "no action turned the checker true")
-        commit = turned[-1]
         kept = [a for i, a in enumerate(solved.actions) if i != commit]
         trial = self._replay(task, seed, FALLBACK_MODE, kept)
-        return Trial(trial.mode, trial.outcome, trial.actions, f"left out step {commit}")
+        return replace(trial, detail=f"left out step {commit}")
 
 
 def desktop_text(env: SimDesktopEnv) -> str:
