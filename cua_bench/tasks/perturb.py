@@ -9,6 +9,7 @@ question (see ``cua_bench/envs/sim/near_miss.py``): here they are only enumerate
 
 from __future__ import annotations
 
+import functools
 import random
 from collections.abc import Iterator
 from dataclasses import dataclass
@@ -88,12 +89,8 @@ def _original_value(template: Template, pools: dict[str, list[Any]], name: str, 
     return task.params.get(name)
 
 
-_CATALOG: list[Catalog] = []
-
-
+@functools.lru_cache(maxsize=1)
 def _default_catalog() -> Catalog:
-    if not _CATALOG:
-        from cua_bench.resources import default_catalog_dir
+    from cua_bench.resources import default_catalog_dir
 
-        _CATALOG.append(load_catalog(default_catalog_dir()))
-    return _CATALOG[0]
+    return load_catalog(default_catalog_dir())
