@@ -168,6 +168,23 @@ def test_recover_finishes_a_killed_writers_shards_and_drops_only_the_cut_tail(tm
     assert sorted(completed_episodes(r)) == ["ep-00000", "ep-00001", "ep-00002"]
 
 
+def test_a_partial_shard_renamed_while_read_ends_at_its_last_whole_batch(tmp_path):
+    """CI failure of stop 24: a reader mapped a partial shard whose last batch was
+    half written, the writer finished and renamed it, and the crash-tail check reopened
+    the old name (FileNotFoundError). The check now reads the reader's own mapping."""
+    w = write(tmp_path, 4, close=False)
+    steps = w._steps.current_shard
+    w._steps.abandon()
+    w._episodes.abandon()
+    steps.write_bytes(steps.read_bytes()[:-50])  # the last batch half written
+    batches = read_batches(steps, ["episode_id"])
+    first = next(batches)  # the shard is mapped now
+    steps.rename(steps.with_name(steps.name.removesuffix(".partial")))
+    rest = list(batches)
+    ids = [i for b in [first, *rest] for i in b.column("episode_id").to_pylist()]
+    assert sorted(set(ids)) == ["ep-00000", "ep-00001", "ep-00002"]
+
+
 def test_a_live_writers_shard_is_never_finalized(tmp_path):
     w = write(tmp_path, 2, close=False)
     with pytest.raises(SchemaError, match="live writer"):

@@ -21,7 +21,6 @@ from __future__ import annotations
 
 import contextlib
 import fcntl
-import mmap
 import os
 import time
 import uuid
@@ -221,35 +220,33 @@ _UNREADABLE = (pa.ArrowException, OSError, UnicodeDecodeError, ValueError)
 MAX_TAIL_PROBES = 100_000
 
 
-def is_crash_tail(path: Path, offset: int) -> bool:
-    """Whether the bytes of ``path`` from ``offset`` on are what a writer killed
+def is_crash_tail(source: pa.NativeFile, offset: int) -> bool:
+    """Whether the bytes of ``source`` from ``offset`` on are what a writer killed
     mid-batch leaves: the start of one message and no complete message after it.
 
     A complete message further on means the bytes at ``offset`` were damaged, not cut.
+    ``source`` is the mapping the batches were read from, not the file reopened by name:
+    a writer may finish and rename a partial shard, or append to it, meanwhile.
     """
-    with open(path, "rb") as fh:
-        size = os.fstat(fh.fileno()).st_size
-        if size - offset <= 8:
-            return True
-        with mmap.mmap(fh.fileno(), 0, access=mmap.ACCESS_READ) as data:
-            if data[offset : offset + 4] != b"\xff\xff\xff\xff":
-                return False  # every message starts with the continuation marker
-            whole = pa.py_buffer(data)
-            try:
-                pos, probes = data.find(b"\xff\xff\xff\xff", offset + 4), 0
-                while pos != -1 and probes < MAX_TAIL_PROBES:
-                    probes += 1
-                    if data[pos : pos + 8] == EOS:
-                        return False  # a finished stream's end after the bad bytes
-                    try:
-                        pa.ipc.read_message(pa.BufferReader(whole.slice(pos)))
-                        return False
-                    except (*_UNREADABLE, EOFError):
-                        pass
-                    pos = data.find(b"\xff\xff\xff\xff", pos + 1)
-                return probes < MAX_TAIL_PROBES
-            finally:
-                del whole
+    size = source.size()
+    if size - offset <= 8:
+        return True
+    data = source.read_at(size - offset, offset)
+    if data[:4] != b"\xff\xff\xff\xff":
+        return False  # every message starts with the continuation marker
+    whole = pa.py_buffer(data)
+    pos, probes = data.find(b"\xff\xff\xff\xff", 4), 0
+    while pos != -1 and probes < MAX_TAIL_PROBES:
+        probes += 1
+        if data[pos : pos + 8] == EOS:
+            return False  # a finished stream's end after the bad bytes
+        try:
+            pa.ipc.read_message(pa.BufferReader(whole.slice(pos)))
+            return False
+        except (*_UNREADABLE, EOFError):
+            pass
+        pos = data.find(b"\xff\xff\xff\xff", pos + 1)
+    return probes < MAX_TAIL_PROBES
 
 
 @dataclass
@@ -306,7 +303,7 @@ def read_batches(
             schema = reader.schema
             _ = schema.names  # a damaged name is not UTF-8: fail here, not in a caller
         except _UNREADABLE as err:
-            if partial and is_crash_tail(path, 0):
+            if partial and is_crash_tail(source, 0):
                 return  # created but its schema not yet flushed
             fail(
                 CorruptShardError(
@@ -334,7 +331,7 @@ def read_batches(
                     )
                 return
             except _UNREADABLE as err:
-                if partial and is_crash_tail(path, offset):
+                if partial and is_crash_tail(source, offset):
                     return  # the tail a writer had not finished (or was killed writing)
                 fail(
                     CorruptShardError(
