@@ -34,13 +34,17 @@ from pydantic import BaseModel, ConfigDict, Field
 
 from cua_bench.errors import SchemaError
 
-SCHEMA_VERSION = 2
+SCHEMA_VERSION = 3
 """Version of the record layouts below. Bump it, and register an upgrade in
 ``UPGRADES``, whenever a change would make an old file read differently.
 
 History: 1, the first layout; 2, ``Episode.success_visible``, ``checks_passed`` and
 ``checks_total`` (null in older files) and ``TaskJudgeability.near_misses`` /
-``near_misses_dropped`` (empty in older files)."""
+``near_misses_dropped`` (empty in older files); 3, ``Label.done`` nullable (can't tell)
+and ``Label.basis`` (null in older files), ``Reward.mode`` / ``rates_at`` / ``reward``
+/ ``run_id`` / ``m0`` / ``m1`` (older rows were corrected rewards at the estimate:
+``corrected_reward`` becomes ``reward``), ``CalibrationRow`` gains ``judge_id``,
+``category``, ``logical_task_id``, ``truth`` and ``success_visible``."""
 
 VERSION_KEY = b"cua_bench.schema_version"
 RECORD_KEY = b"cua_bench.record"
@@ -70,6 +74,11 @@ ACTION_KINDS = (
     "noop",
 )
 EPISODE_OUTCOMES = ("finished", "truncated", "error")
+REWARD_MODES = ("raw", "raw-scaled", "corrected", "soft-corrected", "ground-truth")
+RATES_AT = ("estimate", "lower", "upper")
+LABEL_BASES = ("trajectory", "final_only")
+GROUND_TRUTH_JUDGE = "ground-truth"
+"""Judge id of ground-truth reward rows (their calibration hash is empty)."""
 VERDICTS = ("yes", "no", "abstain")
 
 OsName = Literal["macos", "windows", "linux", "web", "android", "ios", "unknown"]
@@ -384,28 +393,53 @@ class Label(Record):
 
     episode_id: str = doc("Episode labelled.")
     labeller: str = doc("Who labelled it.")
-    done: bool = doc("True when the labeller says the task was completed.")
+    done: bool | None = doc(
+        "True when the labeller says the task was completed, False when not, null when "
+        "the labeller can't tell."
+    )
+    basis: Literal["trajectory", "final_only"] | None = doc(
+        "What the labeller looked at: the whole trajectory, or the final frame only (what "
+        "a judge sees); null in labels written before schema version 3.",
+        default=None,
+    )
     note: str | None = doc("Free-text note.", default=None)
     created_at: str | None = doc("ISO 8601 UTC time of the label.", default=None)
 
 
 class Reward(Record):
-    """The reward an episode receives under one judge and one calibration."""
+    """The reward an episode receives under one judge, one calibration and one mode."""
 
     record_name: ClassVar[str] = "reward"
 
     episode_id: str = doc("Episode rewarded.")
-    judge_id: str = doc("Judge whose verdict the reward comes from.")
-    calibration_hash: str = doc("Hash of the calibration (error rates) used for the correction.")
+    judge_id: str = doc(
+        "Judge whose verdict the reward comes from ('ground-truth' for rewards from the "
+        "environment's checker)."
+    )
+    calibration_hash: str = doc(
+        "calibration_hash of the calibration.json used (empty for raw and ground-truth rows)."
+    )
+    mode: Literal["raw", "raw-scaled", "corrected", "soft-corrected", "ground-truth"] = doc(
+        "How the reward was made: raw (r~), raw-scaled (r~ / D), corrected "
+        "((r~ - e-) / D), soft-corrected ((p - m0) / (m1 - m0)) or ground-truth (r*)."
+    )
+    rates_at: Literal["estimate", "lower", "upper"] | None = doc(
+        "Which end of the rates' intervals was used: the estimate, or D's lower or upper "
+        "95% bound (a sensitivity run); null for raw and ground-truth rows.",
+        default=None,
+    )
+    reward: float = doc("The value trained on.")
+    run_id: str | None = doc("Training run that computed the reward.", default=None)
     stratum: str | None = doc(
         "Stratum whose rates were used (e.g. 'linux', 'linux/notes').", default=None
     )
-    raw_reward: float = doc(
-        "The judge's verdict as a reward (r~ in {0,1}, or p for soft verdicts)."
+    raw_reward: float | None = doc(
+        "The judge's verdict as a reward (r~ in {0,1}, or p for soft verdicts).", default=None
     )
-    corrected_reward: float = doc("r^ = (r~ - e-) / (1 - e+ - e-).")
-    e_plus: float = doc("False-negative rate used: P(judged 0 | truly 1).")
-    e_minus: float = doc("False-positive rate used: P(judged 1 | truly 0).")
+    e_plus: float | None = doc("False-negative rate used: P(judged 0 | truly 1).", default=None)
+    e_minus: float | None = doc("False-positive rate used: P(judged 1 | truly 0).", default=None)
+    m0: float | None = doc("E[p | truly 0] used by soft correction.", default=None)
+    m1: float | None = doc("E[p | truly 1] used by soft correction.", default=None)
     created_at: str | None = doc("ISO 8601 UTC time the reward was computed.", default=None)
 
 
@@ -419,7 +453,23 @@ class CalibrationRow(Record):
     os: OsName = doc("OS of the task.")
     app: str = doc("App id of the task.")
     template_id: str | None = doc("Template (task family) of the task.", default=None)
+    logical_task_id: str | None = doc(
+        "Logical task (OS siblings share it); null in rows written before schema 3.",
+        default=None,
+    )
+    category: str | None = doc("App category of the task.", default=None)
+    judge_id: str | None = doc(
+        "Judge of the verdict; null in rows written before schema 3.", default=None
+    )
     done: bool = doc("True outcome r* (human label, or ground truth where the label is the env's).")
+    truth: Literal["checker", "labels"] | None = doc(
+        "Where done comes from: the environment's checker or the majority of human labels.",
+        default=None,
+    )
+    success_visible: bool | None = doc(
+        "Whether the task's success shows on the final frame (Episode.success_visible).",
+        default=None,
+    )
     verdict: Literal["yes", "no", "abstain"] = doc("Judge verdict r~.")
     probability: float | None = doc("Judge probability of yes, if given.", default=None)
 
@@ -692,6 +742,18 @@ def _chain(*steps: Upgrade) -> Upgrade:
     return step
 
 
+def _rewards_were_corrected(table: pa.Table) -> pa.Table:
+    """Rename corrected_reward to reward; mode 'corrected' and rates_at 'estimate'."""
+    if "corrected_reward" not in table.column_names:
+        return table
+    n = table.num_rows
+    reward = table.column("corrected_reward")
+    table = table.drop_columns(["corrected_reward"])
+    table = table.append_column("reward", reward)
+    table = table.append_column("mode", pa.array(["corrected"] * n, pa.string()))
+    return table.append_column("rates_at", pa.array(["estimate"] * n, pa.string()))
+
+
 UPGRADES: dict[tuple[str, int], Upgrade] = {
     # 1 -> 2: episodes record success_visible and their check counts; older logs cannot
     # tell, so null
@@ -700,6 +762,8 @@ UPGRADES: dict[tuple[str, int], Upgrade] = {
         _add_null_column("checks_passed", pa.int64()),
         _add_null_column("checks_total", pa.int64()),
     ),
+    # 2 -> 3: rewards before modes were corrected rewards at the rates' estimates
+    ("reward", 2): _rewards_were_corrected,
 }
 """(record name, version v) -> function taking a table at version v to version v + 1.
 

@@ -77,7 +77,7 @@ def test_summaries_never_touch_steps(tmp_path):
             "judged_frame": "final_observation",
         }
     ]
-    assert rows["ep-00001"]["labels"] == [{"labeller": "ann", "done": False}]
+    assert rows["ep-00001"]["labels"] == [{"labeller": "ann", "done": False, "basis": None}]
     assert rows["ep-00000"]["verdicts"] == [] and rows["ep-00000"]["success"] is True
     assert rows["ep-00003"]["final_screenshot"] == episode(3)[0].final_screenshot
     assert rows["ep-00002"]["instruction"] == "Add a note"
@@ -229,3 +229,106 @@ def test_killed_writer_loses_at_most_the_episode_in_progress(tmp_path, delay):
         assert len(steps) == ep.num_steps == 4
     assert len(list(r.iter_episodes())) == len(ids)
     assert isinstance(r.summaries(), pa.Table)
+
+
+def test_the_row_written_last_wins_whatever_its_writers_age(tmp_path):
+    """Shard order is each writer's creation time: the landed reader let an older row in
+    a newer shard beat a relabel appended later by a long-lived writer."""
+    from cua_bench.logs.tables import ShardWriter
+
+    write(tmp_path, 2)
+    old_writer = ShardWriter(tmp_path / "labels", Label)  # created first: oldest name
+    old_writer.append([Label(episode_id="ep-00000", labeller="ann", done=False)])
+    append_labels(tmp_path, [Label(episode_id="ep-00000", labeller="ann", done=True)])
+    old_writer.append([Label(episode_id="ep-00000", labeller="ann", done=None)])  # relabel
+    r = LogReader(tmp_path)
+    assert r.labels_table().to_pylist()[0]["done"] is None  # read while it is partial
+    old_writer.close()
+    assert LogReader(tmp_path).labels_table().to_pylist()[0]["done"] is None
+    from cua_bench.logs.recovery import recover
+
+    recover(tmp_path)  # rewriting shards keeps when each batch was written
+    assert LogReader(tmp_path).labels_table().to_pylist()[0]["done"] is None
+
+
+def test_verdicts_are_keyed_by_episode_judge_and_judged_frame(tmp_path):
+    write(tmp_path, 1)
+
+    def verdict(frame: str, answer: str) -> Verdict:
+        return Verdict(
+            episode_id="ep-00000",
+            judge_id=JUDGE.judge_id(),
+            judge=JUDGE,
+            verdict=answer,
+            judged_frame=frame,
+        )
+
+    append_verdicts(tmp_path, [verdict("final_observation", "no"), verdict("step:1", "yes")])
+    append_verdicts(tmp_path, [verdict("final_observation", "yes")])
+    rows = LogReader(tmp_path).verdicts_table(["judged_frame", "verdict"]).to_pylist()
+    assert sorted((r["judged_frame"], r["verdict"]) for r in rows) == [
+        ("final_observation", "yes"),
+        ("step:1", "yes"),
+    ]
+
+
+def test_rewards_of_schema_2_read_as_corrected_rewards_at_the_estimate(tmp_path):
+    from cua_bench.schema import Reward, upgrade_table
+
+    v2 = pa.table(
+        {
+            "episode_id": ["ep-00000"],
+            "judge_id": ["qwen@1"],
+            "calibration_hash": ["abc"],
+            "stratum": ["linux"],
+            "raw_reward": [1.0],
+            "corrected_reward": [1.25],
+            "e_plus": [0.1],
+            "e_minus": [0.1],
+            "created_at": [None],
+        },
+        schema=pa.schema(
+            [
+                ("episode_id", pa.string()),
+                ("judge_id", pa.string()),
+                ("calibration_hash", pa.string()),
+                ("stratum", pa.string()),
+                ("raw_reward", pa.float64()),
+                ("corrected_reward", pa.float64()),
+                ("e_plus", pa.float64()),
+                ("e_minus", pa.float64()),
+                ("created_at", pa.string()),
+            ],
+            metadata={schema.VERSION_KEY: b"2", schema.RECORD_KEY: b"reward"},
+        ),
+    )
+    (row,) = schema.from_table(upgrade_table(v2, Reward), Reward)
+    assert (row.mode, row.rates_at, row.reward, row.raw_reward) == (
+        "corrected",
+        "estimate",
+        1.25,
+        1.0,
+    )
+
+
+def test_summaries_carry_what_calibration_groups_and_filters_by(tmp_path):
+    write(tmp_path, 2)
+    s = LogReader(tmp_path).summaries(with_screenshot=False)
+    for name in (
+        "category",
+        "logical_task_id",
+        "source",
+        "policy_config",
+        "error",
+        "success_visible",
+        "checks_passed",
+        "checks_total",
+    ):
+        assert name in s.column_names
+    ep, _ = episode(0)
+    row = s.to_pylist()[0]
+    assert (row["category"], row["logical_task_id"], row["source"]) == (
+        ep.task.category,
+        ep.task.logical_task_id,
+        ep.task.source,
+    )

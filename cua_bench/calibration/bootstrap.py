@@ -96,10 +96,28 @@ def bootstrap_tasks(
     counts = np.asarray(counts, dtype=float)
     if counts.ndim != 2 or counts.shape[1] != 4 or counts.shape[0] == 0:
         raise CalibrationError("task counts must have shape (tasks, 4) with at least one task")
+    # Drawing n tasks with replacement only matters through how many times each distinct
+    # count row is drawn: a multinomial over the distinct rows, with their shares. That is
+    # the same bootstrap distribution at O(n_boot x distinct rows) instead of
+    # O(n_boot x tasks) (a few dozen distinct rows with a few episodes per task).
+    rows, inverse = _distinct_rows(counts)
+    shares = np.bincount(inverse, minlength=len(rows)) / counts.shape[0]
     rng = np.random.default_rng(seed)
-    idx = rng.integers(0, counts.shape[0], size=(n_boot, counts.shape[0]))
-    totals = counts[idx].sum(axis=1)
+    draws = rng.multinomial(counts.shape[0], shares, size=n_boot).astype(float)
+    totals = draws @ rows
     return _summarize("task", totals, counts.sum(axis=0), n_boot, level, seed)
+
+
+def _distinct_rows(counts: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Distinct rows of ``counts`` and each row's index among them. Whole counts are
+    packed into one integer per row first (``np.unique(axis=0)`` is many times slower)."""
+    if np.all(counts == np.round(counts)) and counts.max() < 2**15:
+        base = int(counts.max()) + 1
+        keys = counts.astype(np.int64) @ (base ** np.arange(4, dtype=np.int64))
+        _, first, inverse = np.unique(keys, return_index=True, return_inverse=True)
+        return counts[first], inverse.ravel()
+    rows, inverse = np.unique(counts, axis=0, return_inverse=True)
+    return rows, inverse.ravel()
 
 
 def bootstrap_episodes(

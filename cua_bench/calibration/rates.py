@@ -15,12 +15,13 @@ fraction times ``n``); the formulas are the same.
 
 from __future__ import annotations
 
+import functools
 import math
 import numbers
 from dataclasses import dataclass
 
 import numpy as np
-from scipy import stats
+from scipy import special, stats
 
 from cua_bench.errors import CuaBenchError
 
@@ -36,6 +37,7 @@ def _where(stratum: str | None) -> str:
     return f"stratum {stratum!r}: " if stratum else ""
 
 
+@functools.lru_cache(maxsize=16)
 def _z(level: float) -> float:
     return float(stats.norm.ppf(0.5 + level / 2))
 
@@ -58,7 +60,10 @@ def beta_interval(k, n, prior: tuple[float, float] = (1.0, 1.0), level: float = 
     k = np.asarray(k, dtype=float)
     n = np.asarray(n, dtype=float)
     tail = (1 - level) / 2
-    return stats.beta.ppf(tail, a + k, b + n - k), stats.beta.ppf(1 - tail, a + k, b + n - k)
+    # betaincinv is beta.ppf without scipy.stats' argument handling (10x less overhead)
+    return special.betaincinv(a + k, b + n - k, tail), special.betaincinv(
+        a + k, b + n - k, 1 - tail
+    )
 
 
 @dataclass(frozen=True)

@@ -16,6 +16,7 @@ Log format 1 (before checksums) is still read; its batches are reported as unver
 from __future__ import annotations
 
 import json
+import time
 from collections.abc import Sequence
 from pathlib import Path
 
@@ -120,10 +121,14 @@ def schema_digest(schema: pa.Schema) -> str:
 
 
 def seal(
-    batch: pa.RecordBatch, schema_sum: str | None = None
+    batch: pa.RecordBatch, schema_sum: str | None = None, written_ns: int | None = None
 ) -> tuple[pa.RecordBatch, dict[bytes, bytes]]:
     """The batch as readers will see it, and the custom metadata that checks it
-    (``schema_sum``: the batch schema's :func:`schema_digest`, if known)."""
+    (``schema_sum``: the batch schema's :func:`schema_digest`, if known).
+
+    The metadata also carries ``written_ns``, when the rows were written (now unless
+    given: a rewrite keeps the original time). Readers order rows by it, so "the row
+    written last wins" holds across shards whatever their writers' ages."""
     normalized = pa.ipc.read_record_batch(batch.serialize(), batch.schema)
     digests = {
         name: column_digest(col)
@@ -134,10 +139,23 @@ def seal(
             "rows": normalized.num_rows,
             "schema": schema_sum or schema_digest(normalized.schema),
             "columns": digests,
+            "written_ns": time.time_ns() if written_ns is None else int(written_ns),
         },
         sort_keys=True,
     )
     return normalized, {CHECKSUM_KEY: meta.encode()}
+
+
+def written_ns(metadata: pa.KeyValueMetadata | None) -> int | None:
+    """When a verified batch was written (``None``: before write stamps, or format 1)."""
+    raw = None if metadata is None else metadata.get(CHECKSUM_KEY)
+    if raw is None:
+        return None
+    try:
+        value = json.loads(raw).get("written_ns")
+    except (ValueError, AttributeError):
+        return None
+    return int(value) if isinstance(value, int) else None
 
 
 def verify(

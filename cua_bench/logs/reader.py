@@ -21,21 +21,40 @@ import pyarrow as pa
 import pyarrow.compute as pc
 
 from cua_bench.errors import CuaBenchError
-from cua_bench.logs.tables import ShardInfo, read_batches, read_table, shard_paths
+from cua_bench.logs.tables import ShardInfo, read_batches, read_table_ordered, shard_paths
 from cua_bench.logs.writer import TABLES
 from cua_bench.schema import Episode, Label, Step, Verdict, from_table, upgrade_table
 
-SUMMARY_TASK_FIELDS = ("task_id", "os", "app", "template_id", "split", "instruction")
+SUMMARY_TASK_FIELDS = (
+    "task_id",
+    "logical_task_id",
+    "os",
+    "app",
+    "category",
+    "template_id",
+    "source",
+    "split",
+    "instruction",
+)
 SUMMARY_EPISODE_FIELDS = (
     "episode_id",
     "env_id",
     "policy_id",
     "seed",
     "num_steps",
+    "policy_config",
     "outcome",
+    "error",
     "success",
     "success_visible",
+    "checks_passed",
+    "checks_total",
 )
+
+EPISODE_KEY = ("episode_id",)
+VERDICT_KEY = ("episode_id", "judge_id", "judged_frame")
+LABEL_KEY = ("episode_id", "labeller")
+REWARD_KEY = ("episode_id", "judge_id", "calibration_hash", "mode", "rates_at")
 
 _VERDICT_ITEM = pa.struct(
     [
@@ -45,13 +64,19 @@ _VERDICT_ITEM = pa.struct(
         ("judged_frame", pa.string()),
     ]
 )
-_LABEL_ITEM = pa.struct([("labeller", pa.string()), ("done", pa.bool_())])
+_LABEL_ITEM = pa.struct([("labeller", pa.string()), ("done", pa.bool_()), ("basis", pa.string())])
 
 
-def latest(table: pa.Table, keys: Sequence[str]) -> pa.Table:
-    """Keep the last row of each key (append-only tables: a later row supersedes)."""
+def latest(table: pa.Table, keys: Sequence[str], written: np.ndarray | None = None) -> pa.Table:
+    """Keep the last row of each key (append-only tables: a later row supersedes).
+
+    "Last" is the row written last by ``written`` (ns per row, from
+    :func:`~cua_bench.logs.tables.read_table_ordered`), ties in table order; without
+    ``written``, table order."""
     if table.num_rows == 0:
         return table
+    if written is not None and len(written) > 1 and (np.diff(written) < 0).any():
+        table = table.take(np.argsort(written, kind="stable"))
     key = table.column(keys[0])
     if len(keys) > 1:
         key = pc.binary_join_element_wise(
@@ -120,12 +145,26 @@ class LogReader:
 
     def table(self, name: str, columns: Sequence[str] | None = None) -> pa.Table:
         """A whole table (episodes, steps, verdicts, labels, rewards) at the current schema."""
+        return self.table_ordered(name, columns)[0]
+
+    def table_ordered(
+        self, name: str, columns: Sequence[str] | None = None
+    ) -> tuple[pa.Table, np.ndarray]:
+        """:meth:`table` and, per row, when it was written (ns), for :func:`latest`."""
         if name not in TABLES:
             raise CuaBenchError(f"unknown log table {name!r}; choose from {sorted(TABLES)}")
         infos: dict[Path, ShardInfo] = {}
-        table = read_table(self.root / name, TABLES[name], columns, infos=infos)
+        table, written = read_table_ordered(self.root / name, TABLES[name], columns, infos=infos)
         self._note(infos)
-        return table
+        return table, written
+
+    def _latest(self, name: str, keys: Sequence[str], columns: Sequence[str] | None) -> pa.Table:
+        cols = list(columns) if columns else None
+        if cols:
+            cols += [k for k in keys if k not in cols]
+        table, written = self.table_ordered(name, cols)
+        table = latest(table, keys, written)
+        return table.select(list(columns)) if columns else table
 
     def steps_table(self, columns: Sequence[str] | None = None) -> pa.Table:
         """Step rows of every complete episode, from the write of its latest episode
@@ -165,23 +204,20 @@ class LogReader:
 
     def episodes_table(self, columns: Sequence[str] | None = None) -> pa.Table:
         """Episode rows, one per episode id (the last written wins, e.g. after a resume)."""
-        cols = list(columns) if columns else None
-        if cols and "episode_id" not in cols:
-            cols = ["episode_id", *cols]
-        table = latest(self.table("episodes", cols), ["episode_id"])
-        return table.select(list(columns)) if columns else table
+        return self._latest("episodes", EPISODE_KEY, columns)
 
-    def verdicts_table(self) -> pa.Table:
-        """Latest verdict per (episode_id, judge_id)."""
-        return latest(self.table("verdicts"), ["episode_id", "judge_id"])
+    def verdicts_table(self, columns: Sequence[str] | None = None) -> pa.Table:
+        """The verdict written last per (episode_id, judge_id, judged_frame)."""
+        return self._latest("verdicts", VERDICT_KEY, columns)
 
-    def labels_table(self) -> pa.Table:
-        """Latest label per (episode_id, labeller)."""
-        return latest(self.table("labels"), ["episode_id", "labeller"])
+    def labels_table(self, columns: Sequence[str] | None = None) -> pa.Table:
+        """The label written last per (episode_id, labeller)."""
+        return self._latest("labels", LABEL_KEY, columns)
 
-    def rewards_table(self) -> pa.Table:
-        """Latest reward per (episode_id, judge_id, calibration_hash)."""
-        return latest(self.table("rewards"), ["episode_id", "judge_id", "calibration_hash"])
+    def rewards_table(self, columns: Sequence[str] | None = None) -> pa.Table:
+        """The reward written last per (episode_id, judge_id, calibration_hash, mode,
+        rates_at)."""
+        return self._latest("rewards", REWARD_KEY, columns)
 
     def episode_ids(self) -> list[str]:
         """Ids of every complete episode."""
@@ -189,7 +225,7 @@ class LogReader:
 
     # ---------------------------------------------------------------- summaries
 
-    def summaries(self, *, with_screenshot: bool = True) -> pa.Table:
+    def summaries(self, *, with_screenshot: bool = True, with_verdicts: bool = True) -> pa.Table:
         """One row per episode: task and outcome fields, ground truth (and whether it
         can show on the final frame: success_visible), the final screenshot (PNG bytes) and the episode's verdicts and labels as lists.
 
@@ -208,7 +244,8 @@ class LogReader:
         if with_screenshot:
             out["final_screenshot"] = pc.struct_field(episodes.column("final_screenshot"), "bytes")
         ids = episodes.column("episode_id")
-        out["verdicts"] = _grouped(self.verdicts_table(), ids, _VERDICT_ITEM)
+        if with_verdicts:  # calibration reads one judge's verdicts itself, without lists
+            out["verdicts"] = _grouped(self.verdicts_table(), ids, _VERDICT_ITEM)
         out["labels"] = _grouped(self.labels_table(), ids, _LABEL_ITEM)
         return pa.table(out)
 

@@ -84,11 +84,11 @@ def recover(root: str | Path) -> RecoveryReport:
                 moved.parent.mkdir(parents=True, exist_ok=True)
                 os.rename(shard, moved)
                 if batches:
-                    write_back(final, batches, info.format)
+                    write_back(final, batches, info.format, written=info.written)
                 report.set_aside.append(SetAside(shard, moved, str(problems[0]), len(batches)))
             elif partial:
                 if batches:
-                    write_back(final, batches, info.format)
+                    write_back(final, batches, info.format, written=info.written)
                 shard.unlink()
                 report.finalized.append(final)
     return report

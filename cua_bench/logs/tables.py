@@ -25,10 +25,11 @@ import os
 import time
 import uuid
 from collections.abc import Callable, Iterator, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import IO
 
+import numpy as np
 import pyarrow as pa
 
 from cua_bench.errors import SchemaError
@@ -43,6 +44,7 @@ from cua_bench.logs.integrity import (
     seal,
     stream_schema,
     verify,
+    written_ns,
 )
 from cua_bench.schema import Record, to_table, upgrade_table
 
@@ -255,6 +257,10 @@ class ShardInfo:
 
     format: int = 0
     """Log format version (1: before checksums, read unverified)."""
+    written: list[int | None] = field(default_factory=list)
+    """For each batch yielded, when it was written (ns; ``None`` before write stamps)."""
+    rows: list[int] = field(default_factory=list)
+    """For each batch yielded, its number of rows."""
 
 
 def read_batches(
@@ -369,6 +375,8 @@ def read_batches(
                 index += 1
                 continue
             index += 1
+            info.written.append(written_ns(meta) if checked else None)
+            info.rows.append(batch.num_rows)
             yield batch if columns is None else _select(batch, columns)
             if only_batch is not None:
                 return
@@ -424,17 +432,40 @@ def read_table(
     infos: dict[Path, ShardInfo] | None = None,
 ) -> pa.Table:
     """Every complete row of a table directory, oldest shard first."""
-    tables = []
+    return read_table_ordered(directory, cls, columns, infos=infos)[0]
+
+
+def shard_created_ns(path: Path) -> int:
+    """When a shard's writer was created, from its name (0 when the name has no time)."""
+    head = path.name.split("-", 1)[0]
+    return int(head) if head.isdigit() else 0
+
+
+def read_table_ordered(
+    directory: str | Path,
+    cls: type[Record],
+    columns: Sequence[str] | None = None,
+    *,
+    infos: dict[Path, ShardInfo] | None = None,
+) -> tuple[pa.Table, np.ndarray]:
+    """:func:`read_table` and, per row, when it was written (ns): its batch's stamp, or
+    for batches written before stamps, the shard's creation time (the old order)."""
+    tables, stamps = [], []
     for p in shard_paths(directory):
         info = ShardInfo()
-        tables.append(read_shard(p, cls, columns, info=info))
+        table = read_shard(p, cls, columns, info=info)
+        tables.append(table)
         if infos is not None:
             infos[p] = info
+        fallback = shard_created_ns(p)
+        marks = [fallback if t is None else t for t in info.written]
+        stamps.append(np.repeat(np.array(marks, dtype=np.int64), info.rows))
     if not tables:
         schema = cls.arrow_schema()
         empty = schema.empty_table()
-        return empty.select(list(columns)) if columns else empty
-    return pa.concat_tables(tables)
+        empty = empty.select(list(columns)) if columns else empty
+        return empty, np.zeros(0, dtype=np.int64)
+    return pa.concat_tables(tables), np.concatenate(stamps)
 
 
 COMPACT_BATCH_ROWS = 4096
@@ -447,24 +478,32 @@ def write_shard(
     compact: bool = True,
     fsync: bool = False,
     checksums: bool = True,
+    written: Sequence[int | None] | None = None,
 ) -> None:
     """Write ``batches`` as a finished shard at ``final`` through an exclusively created
     temporary file and a rename; checksummed unless they come from an unverified
-    (format 1) shard, which stays format 1 so it is never passed off as verified."""
+    (format 1) shard, which stays format 1 so it is never passed off as verified.
+
+    ``written`` are the batches' write stamps, kept as they were; compacted batches take
+    the latest of theirs (compaction only runs on a shard its one writer finished, whose
+    rows no other writer's rows interleave)."""
     tmp = final.with_name(f".{final.name}.{uuid.uuid4().hex[:8]}.tmp")
     schema = stream_schema(batches[0].schema) if checksums else batches[0].schema
     schema_sum = schema_digest(schema)
     try:
         with create_exclusive(tmp) as fh:
             with pa.ipc.new_stream(fh, schema) as ipc:
+                stamps = list(written) if written is not None else [None] * len(batches)
                 if compact:
                     table = pa.Table.from_batches(batches).combine_chunks()
                     out = table.to_batches(max_chunksize=COMPACT_BATCH_ROWS)
+                    known = [t for t in stamps if t is not None]
+                    stamps = [max(known) if known else None] * len(out)
                 else:
                     out = list(batches)
-                for batch in out:
+                for batch, stamp in zip(out, stamps, strict=True):
                     if checksums:
-                        sealed, meta = seal(batch, schema_sum)
+                        sealed, meta = seal(batch, schema_sum, stamp)
                         ipc.write_batch(sealed, custom_metadata=meta)
                     else:
                         ipc.write_batch(batch)
@@ -484,15 +523,17 @@ def write_back(
     *,
     compact: bool = False,
     fsync: bool = False,
+    written: Sequence[int | None] | None = None,
 ) -> None:
     """Write batches read from a shard of ``source_format`` as a finished shard; a
-    format 1 (unverified) shard stays format 1, so it is never passed off as verified."""
+    format 1 (unverified) shard stays format 1, so it is never passed off as verified.
+    ``written``: the batches' write stamps (``ShardInfo.written``), kept."""
     checksums = checksummed(source_format)
     if not checksums:
         meta = dict(batches[0].schema.metadata or {})
         meta.pop(LOG_FORMAT_KEY, None)
         batches = [b.replace_schema_metadata(meta) for b in batches]
-    write_shard(final, batches, compact=compact, fsync=fsync, checksums=checksums)
+    write_shard(final, batches, compact=compact, fsync=fsync, checksums=checksums, written=written)
 
 
 def _rewrite(partial: Path, final: Path, *, compact: bool = True, fsync: bool = False) -> None:
@@ -501,7 +542,7 @@ def _rewrite(partial: Path, final: Path, *, compact: bool = True, fsync: bool = 
     info = ShardInfo()
     batches = list(read_batches(partial, info=info))
     if batches:
-        write_back(final, batches, info.format, compact=compact, fsync=fsync)
+        write_back(final, batches, info.format, compact=compact, fsync=fsync, written=info.written)
     partial.unlink()
 
 
