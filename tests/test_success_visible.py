@@ -66,8 +66,8 @@ def v1_episode_shard() -> Path:
 # ---------------------------------------------------------------- schema and reading
 
 
-def test_the_version_is_2_and_episodes_upgrade_from_1_with_an_explicit_step():
-    assert SCHEMA_VERSION == 2
+def test_episodes_upgrade_from_1_with_an_explicit_step():
+    assert SCHEMA_VERSION >= 2
     v1 = pa.Table.from_batches(list(read_batches(v1_episode_shard())))
     assert file_version(v1.schema) == ("episode", 1) and "success_visible" not in v1.column_names
     step = UPGRADES[("episode", 1)]
@@ -76,7 +76,7 @@ def test_the_version_is_2_and_episodes_upgrade_from_1_with_an_explicit_step():
     assert stepped.column("success_visible").null_count == v1.num_rows == 2
     assert step(stepped).equals(stepped)  # a column already there is left alone
     upgraded = upgrade_table(v1, Episode, file="v1.arrow")
-    assert upgraded.schema.metadata[VERSION_KEY] == b"2"
+    assert upgraded.schema.metadata[VERSION_KEY] == str(SCHEMA_VERSION).encode()
     assert [e.success_visible for e in from_table(upgraded, Episode)] == [None, None]
 
 
@@ -116,7 +116,7 @@ def v1_config(out: Path) -> RolloutConfig:
     return RolloutConfig(out=str(out), env_kwargs=dict(SMALL), max_steps=2)  # as the fixture
 
 
-def test_a_v1_log_resumes_into_v2_shards_and_mixed_shards_read(tmp_path):
+def test_a_v1_log_resumes_into_current_shards_and_mixed_shards_read(tmp_path):
     root = shutil.copytree(V1_LOG, tmp_path / "log")
     before = read_manifest(root)
     assert before.schema_version == 1
@@ -125,14 +125,15 @@ def test_a_v1_log_resumes_into_v2_shards_and_mixed_shards_read(tmp_path):
     assert result.skipped == 2 and len(result.episodes) == 2
     assert result.run_id == before.run_id  # ids and seeds of the run are kept
     assert any(
-        "written with schema_version 1" in n and "version 2 shards" in n for n in result.notices
+        "written with schema_version 1" in n and f"version {SCHEMA_VERSION} shards" in n
+        for n in result.notices
     )
     assert read_manifest(root) == before
     versions = sorted(
         file_version(pa.ipc.open_stream(pa.memory_map(str(p))).schema)[1]
         for p in shard_paths(root / "episodes")
     )
-    assert versions == [1, 2]
+    assert versions == [1, SCHEMA_VERSION]
     reader = LogReader(root)
     by_id = {e.episode_id: e for e in reader.episodes()}
     assert len(by_id) == 4

@@ -16,19 +16,12 @@ def _iv(pair: list[float] | None) -> str:
     return "" if not pair else f" [{pair[0]:.3f}, {pair[1]:.3f}]"
 
 
-def _rate(entry: dict[str, Any] | None) -> str:
+def _estimate(entry: dict[str, Any] | None, interval: str) -> str:
+    """'0.123 [lo, hi] boot [lo, hi]': the estimate, its ``interval`` and the task
+    bootstrap's where there is one."""
     if not entry:
         return "–"
-    text = f"{entry['estimate']:.3f}{_iv(entry.get('wilson'))}"
-    if entry.get("task_bootstrap"):
-        text += f" boot{_iv(entry['task_bootstrap'])}"
-    return text
-
-
-def _d(entry: dict[str, Any] | None) -> str:
-    if not entry:
-        return "–"
-    text = f"{entry['estimate']:.3f}{_iv(entry.get('posterior'))}"
+    text = f"{entry['estimate']:.3f}{_iv(entry.get(interval))}"
     if entry.get("task_bootstrap"):
         text += f" boot{_iv(entry['task_bootstrap'])}"
     return text
@@ -104,9 +97,9 @@ def render_report(doc: dict[str, Any], plots: dict[str, str]) -> str:
                     _f(nc.get("FN")),
                     _f(nc.get("FP")),
                     _f(nc.get("TN")),
-                    _rate(s.get("e_plus")),
-                    _rate(s.get("e_minus")),
-                    _d(s.get("d")),
+                    _estimate(s.get("e_plus"), "wilson"),
+                    _estimate(s.get("e_minus"), "wilson"),
+                    _estimate(s.get("d"), "posterior"),
                     _f((s.get("inv_d2") or {}).get("estimate"), 2),
                     f"{shrunk['e_plus']:.3f} / {shrunk['e_minus']:.3f}" if shrunk else "–",
                     "itself" if s.get("corrected_with") == name else f"`{s.get('corrected_with')}`",
