@@ -11,7 +11,9 @@ corrections made with re-estimated rates.
 2. Bias: with rates re-estimated from a calibration of n episodes per class, the
    plug-in corrected reward is biased (E[1/D^] > 1/D). For the paper's rates and n in
    {30, 50, 100, 300} it prints 1/D, E[1/D^], and the mean corrected reward of a true
-   success and a true failure over many calibrations (true values 1 and 0); the same
+   success and a true failure over many calibrations (true values 1 and 0), over the
+   calibrations calibrate-judge accepts (D^ >= 0.15; the refused share is shown: at the
+   paper's Linux rates, D = 0.226, D^ reaches 0 and E[1/D^] would not exist); the same
    for soft correction with m0, m1 re-estimated.
 
     python benchmarks/bench_calibrate_judge.py [--episodes 100000] [--calibrations 20000]
@@ -35,7 +37,7 @@ from cua_bench.logs import LogReader, append_verdicts
 from cua_bench.logs.tables import ShardWriter
 from cua_bench.schema import Episode, Task, Verdict
 
-PAPER = {"macos": (0.174, 0.125), "windows": (0.150, 0.190), "linux": (0.520, 0.070)}
+PAPER = {"macos": (0.174, 0.125), "windows": (0.150, 0.190), "linux": (0.520, 0.254)}
 
 
 def write_log(root: Path, n: int, seed: int = 0) -> str:
@@ -152,9 +154,15 @@ def timing(console: Console, n: int) -> None:
     console.print(table)
 
 
-def bias(console: Console, calibrations: int) -> None:
+def bias(console: Console, calibrations: int, min_separability: float = 0.15) -> None:
+    """Plug-in bias. A calibration whose D^ is below the minimum separability is refused
+    by calibrate-judge (E[1/D^] does not even exist when D^ can reach 0), so the means
+    are over the calibrations it would accept, and the refused share is shown."""
     rng = np.random.default_rng(0)
-    table = Table(title=f"Plug-in correction bias over {calibrations:,} calibrations per row")
+    table = Table(
+        title=f"Plug-in correction bias over {calibrations:,} calibrations per row "
+        f"(means over calibrations with D^ >= {min_separability})"
+    )
     for col in (
         "OS",
         "n/class",
@@ -164,7 +172,7 @@ def bias(console: Console, calibrations: int) -> None:
         "E\\[r^|r*=0]",
         "soft E\\[r^|1]",
         "soft E\\[r^|0]",
-        "D^<=0",
+        "refused",
     ):
         table.add_column(col, justify="right")
     for os_name, (e_plus, e_minus) in PAPER.items():
@@ -173,11 +181,11 @@ def bias(console: Console, calibrations: int) -> None:
             ep = rng.binomial(n, e_plus, calibrations) / n
             em = rng.binomial(n, e_minus, calibrations) / n
             dh = 1 - ep - em
-            ok = dh > 0
+            ok = dh >= min_separability
             # r^ of a success: E over its verdict (yes w.p. 1 - e+) of (r~ - e-^) / D^
             r1 = ((1 - e_plus) - em[ok]) / dh[ok]
             r0 = (e_minus - em[ok]) / dh[ok]
-            # soft: p ~ Beta around m1 = 0.8, m0 = 0.3 (sd 0.15), m's re-estimated from n each
+            # soft: p around m1 = 0.8, m0 = 0.3 (sd 0.15), m's re-estimated from n each
             m1h = rng.normal(0.8, 0.15 / np.sqrt(n), calibrations)
             m0h = rng.normal(0.3, 0.15 / np.sqrt(n), calibrations)
             s1 = (0.8 - m0h) / (m1h - m0h)

@@ -146,9 +146,7 @@ def render_report(doc: dict[str, Any], plots: dict[str, str]) -> str:
     bad = [(n, s["unusable_reason"]) for n, s in strata.items() if s.get("unusable_reason")]
     if bad:
         lines += ["", "## Unusable strata", ""]
-        lines += [
-            f"- {why}; corrected with `{strata[n].get('corrected_with')}`" for n, why in bad
-        ]
+        lines += [f"- {why}; corrected with `{strata[n].get('corrected_with')}`" for n, why in bad]
     if plots:
         lines += ["", "## Plots", ""]
         lines += [f"![{title}]({file})" for title, file in plots.items()]

@@ -1,7 +1,11 @@
-"""Judges: the interface, the registry (``--judge NAME --judge-arg KEY=VALUE``) and the
-``simulated`` judge (a simulation that flips ground truth at known rates)."""
+"""Judges: the interface, the registry (``--judge NAME --judge-arg KEY=VALUE``), the
+``simulated`` judge (a simulation that flips ground truth at known rates) and the
+``openai`` judge (a model behind an OpenAI-compatible server)."""
 
 from cua_bench.judges.base import FINAL_FRAME, BaseJudge, Judge, JudgeInput, JudgeOutput
+from cua_bench.judges.openai_judge import JudgeRequestError, OpenAIJudge  # registers "openai"
+from cua_bench.judges.parsing import ParsedVerdict, parse_verdict
+from cua_bench.judges.prompts import Prompt, PromptError, load_prompt, prompt_versions
 from cua_bench.judges.registry import (
     JudgeArgError,
     Param,
@@ -18,10 +22,18 @@ __all__ = [
     "JudgeArgError",
     "JudgeInput",
     "JudgeOutput",
+    "JudgeRequestError",
+    "OpenAIJudge",
     "Param",
+    "ParsedVerdict",
+    "Prompt",
+    "PromptError",
     "SimulatedJudge",
     "is_near_miss",
     "judge_names",
+    "load_prompt",
     "make_judge",
+    "parse_verdict",
+    "prompt_versions",
     "register_judge",
 ]
