@@ -332,3 +332,22 @@ def test_summaries_carry_what_calibration_groups_and_filters_by(tmp_path):
         ep.task.logical_task_id,
         ep.task.source,
     )
+
+
+def test_final_frames_come_a_batch_at_a_time_from_the_row_written_last(tmp_path):
+    """The judge CLI held every final screenshot of a log in memory at once."""
+    from cua_bench.logs import FinalFrames
+
+    from logfixtures import png
+
+    write(tmp_path, 5, max_episodes_per_shard=2)  # 3 episode shards
+    with LogWriter(tmp_path) as w:  # episode 1 re-run (a resume): its new frame wins
+        ep, steps = episode(1, screenshot=png(200))
+        w.write_episode(ep.model_copy(update={"final_screenshot": png(250)}), steps)
+    frames = FinalFrames(tmp_path, cached_batches=1)
+    got = frames.get(["ep-00004", "ep-00001", "ep-00000", "nope"])
+    reader = LogReader(tmp_path)
+    expected = {e.episode_id: e.final_screenshot for e in reader.episodes()}
+    assert got == {k: expected[k] for k in ("ep-00004", "ep-00001", "ep-00000")}
+    assert got["ep-00001"] == png(250) and "nope" not in frames
+    assert len(frames._cache) == 1  # only the batch read last is kept

@@ -69,7 +69,7 @@ def judge(
         --judge-arg near_miss_e_minus=0.5 --judge-arg soft=true --split any
     """
     from cua_bench.judges import make_judge
-    from cua_bench.logs import LogReader, UnverifiedLogWarning
+    from cua_bench.logs import FinalFrames, LogReader, UnverifiedLogWarning
 
     warnings.simplefilter("ignore", UnverifiedLogWarning)
     if not logs.is_dir():
@@ -79,7 +79,7 @@ def judge(
     reader = LogReader(logs)
     plan = plan_episodes(reader, judge_id, split)
     ids = [r["episode_id"] for r in plan["todo"]]
-    frames = _frames(reader, ids) if judge_obj.needs_frames and ids else {}
+    frames = FinalFrames(logs) if judge_obj.needs_frames and ids else None
     counts = {"judged": 0, "yes": 0, "abstain": 0}
     with Progress(
         TextColumn("[bold]judge"),
@@ -93,7 +93,8 @@ def judge(
         start = time.perf_counter()
         for lo in range(0, len(plan["todo"]), batch_size):
             rows = plan["todo"][lo : lo + batch_size]
-            written = judge_batch(logs, judge_obj, judge_id, rows, frames)
+            shots = frames.get(r["episode_id"] for r in rows) if frames is not None else {}
+            written = judge_batch(logs, judge_obj, judge_id, rows, shots)
             counts["judged"] += len(written)
             counts["yes"] += sum(v.verdict == "yes" for v in written)
             counts["abstain"] += sum(v.verdict == "abstain" for v in written)
@@ -147,18 +148,6 @@ def plan_episodes(reader: Any, judge_id: str, split: str) -> dict[str, Any]:
         else:
             plan["todo"].append(row)
     return plan
-
-
-def _frames(reader: Any, ids: list[str]) -> dict[str, bytes | None]:
-    """Final screenshots of the episodes ``ids`` (read once, only for judges that look)."""
-    import pyarrow as pa
-    import pyarrow.compute as pc
-
-    table = reader.episodes_table(["episode_id", "final_screenshot"])
-    wanted = pa.array(ids, type=pa.string())
-    table = table.filter(pc.is_in(table.column("episode_id"), value_set=wanted))
-    shots = pc.struct_field(table.column("final_screenshot"), "bytes").to_pylist()
-    return dict(zip(table.column("episode_id").to_pylist(), shots, strict=True))
 
 
 def judge_batch(

@@ -1,5 +1,6 @@
 """Trajectory logs: one Arrow schema, appended episode by episode, read cheaply."""
 
+from cua_bench.logs.frames import FinalFrames
 from cua_bench.logs.integrity import LOG_FORMAT_VERSION, CorruptShardError
 from cua_bench.logs.reader import LogReader, UnverifiedLogWarning, latest
 from cua_bench.logs.tables import (
@@ -17,6 +18,7 @@ __all__ = [
     "LOG_FORMAT_VERSION",
     "TABLES",
     "CorruptShardError",
+    "FinalFrames",
     "LogReader",
     "LogWriter",
     "ShardInfo",
