@@ -587,3 +587,85 @@ def test_cli_writes_verdicts_then_stops_in_one_line_keeping_earlier_batches(serv
     assert_no_key(*(v.model_dump_json() for v in verdicts))
     assert all(s.headers["authorization"] == f"Bearer {KEY}" for s in server.seen)
     assert len(server.seen) == 3 + 2
+
+
+# ---------------------------------------------------------------- last K frames
+
+
+def test_last_k_frames_change_the_identity_and_show_k_images_oldest_first(server):
+    one, three = judge_of(server), judge_of(server, "frames=3")
+    assert "frames" not in one.identity().extra  # K = 1 keeps the identity it always had
+    assert one.judged_frame() == "final_observation" and three.judged_frame() == "last:3"
+    assert three.judge_id() != one.judge_id() and three.identity().extra["frames"] == 3
+    frames = [png(10), png(11), png(12), png(13)]
+    (content,) = [m["content"] for m in three.messages(item(0, frames=frames))]
+    urls = [p["image_url"]["url"] for p in content if p["type"] == "image_url"]
+    assert urls == [oj.image_data_url(f) for f in frames[-3:]]
+    assert content[-1]["text"].startswith("You are shown the last 3 screenshots")
+    short = three.messages(item(0, frames=[png(12), png(13)]))[0]["content"]
+    assert sum(p["type"] == "image_url" for p in short) == 2  # fewer steps: fewer frames
+
+
+def _log_with_steps(root: Path, screenshots: bool) -> None:
+    from cua_bench.schema import Action, Step
+
+    calib = TASK.model_copy(update={"split": "calibration"})
+    with LogWriter(root) as w:
+        for i in range(2):
+            eid = f"run42/{calib.task_id}#{i}"
+            steps = [
+                Step(
+                    episode_id=eid,
+                    index=j,
+                    screenshot=png(40 + 10 * i + j) if screenshots else None,
+                    action=Action(kind="click", x=1.0, y=2.0),
+                )
+                for j in range(4)
+            ]
+            ep = Episode(
+                episode_id=eid,
+                task=calib,
+                env_id="cua-bench/sim-v0",
+                policy_id="oracle",
+                seed=i,
+                num_steps=4,
+                outcome="finished",
+                success=True,
+                final_screenshot=png(90 + i),
+            )
+            w.write_episode(ep, steps)
+
+
+@needs_openai
+def test_cli_judges_the_last_k_frames_and_refuses_logs_without_step_screenshots(server, tmp_path):
+    logs = tmp_path / "logs"
+    _log_with_steps(logs, screenshots=True)
+    args = ["judge", "--logs", str(logs), "--judge", "openai", "--judge-arg"]
+    args += [f"base_url={server.url}", "--judge-arg", "model=m", "--judge-arg", "frames=3"]
+    server.script = lambda n, seen: ok(1)
+    res = run_cli(*args, env={"OPENAI_API_KEY": KEY})
+    assert res.returncode == 0, res.stderr
+    verdicts = LogReader(logs).verdicts()
+    assert {v.judged_frame for v in verdicts} == {"last:3"} and len(verdicts) == 2
+    sent = sorted(
+        [
+            p["image_url"]["url"]
+            for p in s.body["messages"][0]["content"]
+            if p["type"] == "image_url"
+        ]
+        for s in server.seen
+    )
+    expected = sorted(
+        [
+            oj.image_data_url(png(40 + 10 * i + 2)),
+            oj.image_data_url(png(40 + 10 * i + 3)),
+            oj.image_data_url(png(90 + i)),
+        ]
+        for i in range(2)
+    )
+    assert sent == expected  # the last two step screenshots, then the final frame
+    bare = tmp_path / "bare"
+    _log_with_steps(bare, screenshots=False)
+    res = run_cli(*[a if a != str(logs) else str(bare) for a in args], env={"OPENAI_API_KEY": KEY})
+    assert res.returncode == 2 and "run run42" in res.stderr and "step screenshots" in res.stderr
+    assert not LogReader(bare).verdicts()

@@ -70,6 +70,7 @@ def judge(
     """
     from cua_bench.judges import make_judge
     from cua_bench.logs import FinalFrames, LogReader, UnverifiedLogWarning
+    from cua_bench.logs.frames import StepFrames
 
     warnings.simplefilter("ignore", UnverifiedLogWarning)
     if not logs.is_dir():
@@ -77,9 +78,12 @@ def judge(
     judge_obj = make_judge(judge_name, judge_args, seed=seed)
     judge_id = judge_obj.judge_id()
     reader = LogReader(logs)
-    plan = plan_episodes(reader, judge_id, split)
+    k = getattr(judge_obj, "frames", 1)
+    judged_frame = judge_obj.judged_frame() if hasattr(judge_obj, "judged_frame") else None
+    plan = plan_episodes(reader, judge_id, split, judged_frame)
     ids = [r["episode_id"] for r in plan["todo"]]
     frames = FinalFrames(logs) if judge_obj.needs_frames and ids else None
+    steps = StepFrames(reader, k, plan["todo"]) if frames is not None and k > 1 else None
     counts = {"judged": 0, "yes": 0, "abstain": 0}
     with Progress(
         TextColumn("[bold]judge"),
@@ -93,7 +97,13 @@ def judge(
         start = time.perf_counter()
         for lo in range(0, len(plan["todo"]), batch_size):
             rows = plan["todo"][lo : lo + batch_size]
-            shots = frames.get(r["episode_id"] for r in rows) if frames is not None else {}
+            shots: dict[str, list[bytes]] = {}
+            if frames is not None:
+                finals = frames.get(r["episode_id"] for r in rows)
+                for r in rows:
+                    eid = r["episode_id"]
+                    before = steps.before_final(eid) if steps is not None else []
+                    shots[eid] = [*before, finals[eid]] if finals.get(eid) else []
             written = judge_batch(logs, judge_obj, judge_id, rows, shots)
             counts["judged"] += len(written)
             counts["yes"] += sum(v.verdict == "yes" for v in written)
@@ -121,11 +131,22 @@ def _rate_text(counts: dict[str, int]) -> str:
     return f"{counts['yes'] / decided:.3f}" if decided else "-"
 
 
-def plan_episodes(reader: Any, judge_id: str, split: str) -> dict[str, Any]:
+def plan_episodes(
+    reader: Any, judge_id: str, split: str, judged_frame: str | None = None
+) -> dict[str, Any]:
     """Episodes left to judge (rows without screenshots), and what was skipped."""
     from cua_bench.judges import FINAL_FRAME
 
-    columns = ["episode_id", "task", "outcome", "success", "checks_passed", "checks_total"]
+    judged_frame = judged_frame or FINAL_FRAME
+    columns = [
+        "episode_id",
+        "task",
+        "outcome",
+        "success",
+        "checks_passed",
+        "checks_total",
+        "num_steps",
+    ]
     episodes = reader.episodes_table(columns).to_pylist()
     verdicts = reader.table("verdicts", ["episode_id", "judge_id", "judged_frame"])
     done = {
@@ -143,7 +164,7 @@ def plan_episodes(reader: Any, judge_id: str, split: str) -> dict[str, Any]:
             plan["other_split"] += 1
         elif row["outcome"] == "error":
             plan["errors"] += 1
-        elif (row["episode_id"], judge_id, FINAL_FRAME) in done:
+        elif (row["episode_id"], judge_id, judged_frame) in done:
             plan["already"] += 1
         else:
             plan["todo"].append(row)
@@ -164,7 +185,7 @@ def judge_batch(
             episode_id=r["episode_id"],
             instruction=r["task"]["instruction"],
             os=r["task"]["os"],
-            frames=[frames[r["episode_id"]]] if frames.get(r["episode_id"]) else [],
+            frames=list(frames.get(r["episode_id"]) or []),
             app=r["task"]["app"],
             success=r["success"],
             checks_passed=r["checks_passed"],
@@ -178,6 +199,7 @@ def judge_batch(
             f"judge {judge_id} returned {len(outputs)} verdict(s) for {len(inputs)} episode(s)"
         )
     identity = judge_obj.identity()
+    judged = judge_obj.judged_frame() if hasattr(judge_obj, "judged_frame") else FINAL_FRAME
     now = datetime.now(timezone.utc).isoformat(timespec="milliseconds")
     verdicts = [
         Verdict(
@@ -187,7 +209,7 @@ def judge_batch(
             verdict=out.verdict,
             probability=out.probability,
             raw_output=out.raw_output,
-            judged_frame=FINAL_FRAME,
+            judged_frame=judged,
             created_at=now,
         )
         for item, out in zip(inputs, outputs, strict=True)

@@ -2,7 +2,14 @@
 ``simulated`` judge (a simulation that flips ground truth at known rates) and the
 ``openai`` judge (a model behind an OpenAI-compatible server)."""
 
-from cua_bench.judges.base import FINAL_FRAME, BaseJudge, Judge, JudgeInput, JudgeOutput
+from cua_bench.judges.base import (
+    FINAL_FRAME,
+    BaseJudge,
+    Judge,
+    JudgeInput,
+    JudgeOutput,
+    judged_frame_name,
+)
 from cua_bench.judges.openai_judge import JudgeRequestError, OpenAIJudge  # registers "openai"
 from cua_bench.judges.parsing import ParsedVerdict, parse_verdict
 from cua_bench.judges.prompts import Prompt, PromptError, load_prompt, prompt_versions
@@ -17,6 +24,7 @@ from cua_bench.judges.simulated import SimulatedJudge, is_near_miss  # registers
 
 __all__ = [
     "FINAL_FRAME",
+    "judged_frame_name",
     "BaseJudge",
     "Judge",
     "JudgeArgError",

@@ -21,6 +21,14 @@ FINAL_FRAME = "final_observation"
 """``Verdict.judged_frame`` of a verdict on the observation after the last action."""
 
 
+def judged_frame_name(frames: int) -> str:
+    """``Verdict.judged_frame`` of a judge that sees the last ``frames`` frames: the
+    final observation alone, or ``last:K`` (it plus the last K - 1 step screenshots)."""
+    if frames < 1:
+        raise ValueError(f"frames must be >= 1, got {frames}")
+    return FINAL_FRAME if frames == 1 else f"last:{frames}"
+
+
 @dataclass(frozen=True)
 class JudgeInput:
     """One episode as a judge receives it."""
@@ -71,6 +79,12 @@ class BaseJudge:
 
     name = "base"
     needs_frames = True
+    frames = 1
+    """How many frames it sees: the final observation and the last ``frames - 1`` step
+    screenshots before it (oldest first in ``JudgeInput.frames``)."""
+
+    def judged_frame(self) -> str:
+        return judged_frame_name(self.frames)
 
     def identity(self) -> JudgeIdentity:
         raise NotImplementedError

@@ -48,6 +48,13 @@ from cua_bench.schema import JudgeIdentity
 
 MESSAGE_LAYOUT = "user[image_url(final frame),text(prompt)]-v1"
 """How a request is laid out (in the identity: changing it may change verdicts)."""
+MULTI_FRAME_LAYOUT = "user[image_url x K (oldest first),text(frames note + prompt)]-v1"
+"""The layout with ``frames`` = K > 1."""
+FRAMES_NOTE = (
+    "You are shown the last {k} screenshots of the episode, oldest first; the last one is "
+    "the screen after the agent's last action. Where the rules below say 'the "
+    "screenshot', use all of them.\n\n"
+)
 NO_KEY = "EMPTY"
 """Bearer token sent when the key variable is unset (vLLM's convention for no key)."""
 MAX_RETRY_AFTER = 120.0
@@ -127,6 +134,7 @@ class OpenAIJudge(BaseJudge):
         Param("temperature", float, default=0.0, lo=0.0, hi=2.0, help="sampling temperature"),
         Param("max_tokens", int, default=128, lo=1, hi=32768, help="reply token limit"),
         Param("abstain_as", str, default="no", help="no, yes or drop"),
+        Param("frames", int, default=1, lo=1, hi=16, help="last K frames shown (1: final only)"),
     )
 
     def __init__(self, args: dict[str, Any] | None = None) -> None:
@@ -150,6 +158,14 @@ class OpenAIJudge(BaseJudge):
             raise JudgeArgError(f"judge argument prompt: {err}") from None
         self.base_url = self.args["base_url"].rstrip("/")
         self.model = self.args["model"]
+        self.frames = self.args["frames"]
+        extra: dict[str, Any] = {
+            "base_url": self.base_url,
+            "api": "chat.completions",
+            "layout": MESSAGE_LAYOUT,
+        }
+        if self.frames > 1:  # K = 1 keeps the identity (and verdicts) it always had
+            extra.update(frames=self.frames, layout=MULTI_FRAME_LAYOUT)
         self._identity = JudgeIdentity(
             model=self.model,
             prompt_version=self.prompt.identity,
@@ -158,7 +174,7 @@ class OpenAIJudge(BaseJudge):
                 "max_tokens": self.args["max_tokens"],
             },
             abstain_as=self.args["abstain_as"],
-            extra={"base_url": self.base_url, "api": "chat.completions", "layout": MESSAGE_LAYOUT},
+            extra=extra,
         )
         self._client = self._make_client(os.environ.get(self.args["api_key_env"]) or NO_KEY)
 
@@ -186,15 +202,11 @@ class OpenAIJudge(BaseJudge):
     def messages(self, item: JudgeInput) -> list[dict[str, Any]]:
         """The chat messages of one episode (its last frame must exist)."""
         text = self.prompt.render(item.instruction, item.os)
-        return [
-            {
-                "role": "user",
-                "content": [
-                    {"type": "image_url", "image_url": {"url": image_data_url(item.frames[-1])}},
-                    {"type": "text", "text": text},
-                ],
-            }
-        ]
+        shown = item.frames[-self.frames :]
+        if len(shown) > 1:
+            text = FRAMES_NOTE.format(k=len(shown)) + text
+        images = [{"type": "image_url", "image_url": {"url": image_data_url(f)}} for f in shown]
+        return [{"role": "user", "content": [*images, {"type": "text", "text": text}]}]
 
     def judge(self, batch: list[JudgeInput]) -> list[JudgeOutput]:
         if not batch:

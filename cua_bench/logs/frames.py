@@ -11,11 +11,13 @@ episodes in log order, so consecutive requests hit the same batch.
 from __future__ import annotations
 
 from collections import OrderedDict
-from collections.abc import Iterable
+from collections.abc import Iterable, Sequence
 from pathlib import Path
+from typing import Any
 
 import pyarrow.compute as pc
 
+from cua_bench.errors import CuaBenchError
 from cua_bench.logs.tables import ShardInfo, read_batches, shard_created_ns, shard_paths
 
 CACHED_BATCHES = 2
@@ -69,3 +71,39 @@ class FinalFrames:
                 path, index, _row = where
                 out[eid] = self._batch(path, index).get(eid)
         return out
+
+
+class StepFrames:
+    """The step screenshots a judge of the last K frames sees before the final one.
+
+    Refuses, naming the run, a log whose episodes have steps without screenshots (or no
+    step rows at all): a last-K judge would silently see only the final frame there.
+    """
+
+    def __init__(self, reader: Any, frames: int, rows: Sequence[dict[str, Any]]) -> None:
+        self.reader = reader
+        self.k = frames
+        self._where = reader._step_locations()
+        for row in rows:  # check one episode up front: an error before any verdict
+            if row.get("num_steps"):
+                self.before_final(row["episode_id"])
+                break
+
+    def _refuse(self, episode_id: str, why: str) -> CuaBenchError:
+        run = episode_id.split("/", 1)[0] if "/" in episode_id else "(no run id)"
+        return CuaBenchError(
+            f"run {run} in {self.reader.root}: {why} (episode {episode_id}); judging the "
+            f"last {self.k} frames needs the step screenshots; use frames=1"
+        )
+
+    def before_final(self, episode_id: str) -> list[bytes]:
+        """Screenshots of the last K - 1 steps, oldest first (fewer when the episode had
+        fewer steps)."""
+        location = self._where.get(episode_id)
+        if location is None:
+            raise self._refuse(episode_id, "no step rows are logged")
+        steps = self.reader._read_steps(episode_id, location)[-(self.k - 1) :]
+        shots = [s.screenshot for s in steps]
+        if any(shot is None for shot in shots):
+            raise self._refuse(episode_id, "its steps were logged without screenshots")
+        return shots  # type: ignore[return-value]
