@@ -1,6 +1,7 @@
 """Judges: the interface, the registry (``--judge NAME --judge-arg KEY=VALUE``), the
-``simulated`` judge (a simulation that flips ground truth at known rates) and the
-``openai`` judge (a model behind an OpenAI-compatible server)."""
+``simulated`` judge (a simulation that flips ground truth at known rates), the
+``openai`` judge (a model behind an OpenAI-compatible server) and the ``ocr`` judge (an
+offline baseline: the instruction's quoted strings looked up in the screen's OCR text)."""
 
 from cua_bench.judges.base import (
     FINAL_FRAME,
@@ -10,6 +11,7 @@ from cua_bench.judges.base import (
     JudgeOutput,
     judged_frame_name,
 )
+from cua_bench.judges.ocr_judge import OCRJudge  # registers "ocr"
 from cua_bench.judges.openai_judge import JudgeRequestError, OpenAIJudge  # registers "openai"
 from cua_bench.judges.parsing import ParsedVerdict, parse_verdict
 from cua_bench.judges.prompts import Prompt, PromptError, load_prompt, prompt_versions
@@ -31,6 +33,7 @@ __all__ = [
     "JudgeInput",
     "JudgeOutput",
     "JudgeRequestError",
+    "OCRJudge",
     "OpenAIJudge",
     "Param",
     "ParsedVerdict",
