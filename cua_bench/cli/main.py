@@ -45,6 +45,7 @@ def _register() -> None:
     from cua_bench.cli.build_splits import build_splits
     from cua_bench.cli.calibrate_judge import calibrate_judge
     from cua_bench.cli.import_cmd import import_cmd
+    from cua_bench.cli.import_logs import import_logs
     from cua_bench.cli.judge import judge
     from cua_bench.cli.label import label
     from cua_bench.cli.rollout import rollout
@@ -53,6 +54,7 @@ def _register() -> None:
     main.add_command(build_splits)
     main.add_command(calibrate_judge)
     main.add_command(import_cmd)
+    main.add_command(import_logs)
     main.add_command(judge)
     main.add_command(label)
     main.add_command(rollout)

@@ -32,6 +32,13 @@ from cua_bench.importers.registry import (
     import_source,
     source_name,
 )
+from cua_bench.importers.session_log import (
+    ImportOptions,
+    SessionImport,
+    SessionLogError,
+    import_session_logs,
+    read_session,
+)
 
 __all__ = [
     "IMPORTERS",
@@ -43,13 +50,17 @@ __all__ = [
     "AppMatch",
     "ImportDataError",
     "ImportIssue",
+    "ImportOptions",
     "ImportResult",
     "Importer",
     "RecordError",
     "Report",
     "SafeArchive",
     "ScriptError",
+    "SessionImport",
+    "SessionLogError",
     "dedup_key",
+    "import_session_logs",
     "import_source",
     "merge_imported",
     "parse_script",
@@ -57,6 +68,7 @@ __all__ = [
     "read_gui_world",
     "read_guide",
     "read_omniact",
+    "read_session",
     "requires_publish_opt_in",
     "slug",
     "source_name",
