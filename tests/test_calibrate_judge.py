@@ -374,3 +374,30 @@ def test_calibration_rows_are_schema_records(judged):
     first = rows[0]
     assert first.judge_id == judge_id and first.truth == "checker" and first.category == "office"
     assert first.logical_task_id and first.success_visible is True
+
+
+def test_a_last_k_judge_is_calibrated_on_its_last_k_verdicts(tmp_path):
+    """calibrate-judge read only final-frame verdicts: a frames=3 judge had no rows."""
+    from cua_bench.logs import LogReader, append_verdicts
+    from cua_bench.schema import JudgeIdentity, Verdict
+
+    logs = tmp_path / "logs"
+    write_calibration_logs(logs, tasks_per_app=10, episodes_per_task=1, oses=("linux",))
+    judge = JudgeIdentity(model="m", prompt_version="p", extra={"frames": 3})
+    rows = LogReader(logs).episodes_table(["episode_id", "success"]).to_pylist()
+    append_verdicts(
+        logs,
+        [
+            Verdict(
+                episode_id=r["episode_id"],
+                judge_id=judge.judge_id(),
+                judge=judge,
+                verdict="yes" if r["success"] else "no",
+                judged_frame="last:3",
+            )
+            for r in rows
+        ],
+    )
+    doc, _, _ = calibrate_logs(logs)
+    assert doc["judge"]["judged_frame"] == "last:3" and doc["logs"][0]["rows"] == len(rows)
+    assert doc["strata"]["all"]["e_plus"]["estimate"] == 0.0

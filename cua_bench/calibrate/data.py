@@ -76,6 +76,8 @@ class CalibrationData:
         }
         return pa.table(rows, schema=CalibrationRow.arrow_schema())
 
+    judged_frame: str = FINAL_FRAME
+    """What the judge saw: the final frame, or ``last:K``."""
     rows_sha256: str = ""
     """sha256 of the rows used, sorted by episode id (see :func:`rows_digest`)."""
 
@@ -128,11 +130,19 @@ def load_calibration_data(
         ["episode_id", "judge_id", "judged_frame", "verdict", "probability", "judge"]
     )
     chosen = choose_judge(verdicts, judge_id, where=where)
+    # the judged frame is the final one, or the last K frames for a judge that sees K
+    # (its K is part of its identity, so one judge id has one of these)
+    frame = verdicts.column("judged_frame")
     keep = pc.and_(
         pc.equal(verdicts.column("judge_id"), chosen),
-        pc.equal(verdicts.column("judged_frame"), FINAL_FRAME),
+        pc.or_(pc.equal(frame, FINAL_FRAME), pc.starts_with(frame, "last:")),
     )
     verdicts = verdicts.filter(keep)
+    frames = sorted(pc.unique(verdicts.column("judged_frame")).to_pylist())
+    if len(frames) > 1:
+        raise CuaBenchError(
+            f"{where}: judge {chosen} has verdicts on several judged frames ({', '.join(frames)})"
+        )
     summaries = reader.summaries(with_screenshot=False, with_verdicts=False)
     n_all = summaries.num_rows
     left_out = {"episodes": n_all}
@@ -195,5 +205,6 @@ def load_calibration_data(
         judge_id=chosen,
         left_out=left_out,
         truth={**truth.to_json(), "rule": truth_rule},
+        judged_frame=frames[0] if frames else FINAL_FRAME,
         rows_sha256=digest,
     )

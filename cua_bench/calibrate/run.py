@@ -27,6 +27,7 @@ def judge_json(data: CalibrationData) -> dict[str, Any]:
     return {
         **identity,
         "judge_id": data.judge_id,
+        "judged_frame": data.judged_frame,
         "simulated": identity.get("model") == "simulated",
     }
 
