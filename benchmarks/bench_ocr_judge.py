@@ -9,7 +9,7 @@ with `ocr` at frames=1 and frames=3 (one OCR cache for all), and prints side by 
   frame does not show: K = 3 adds the two step screenshots before it);
 - the false-positive rate on near misses beside the rate on epsilon-oracle failures.
 
-    python benchmarks/bench_ocr_judge.py [--apps notes,text_editor] [--limit 30] [--out DIR]
+    python benchmarks/bench_ocr_judge.py [--apps notes,text_editor] [--limit 30 | 0] [--out DIR]
 
 With --out the K = 1 report (calibration.json, report.md, heatmap) is kept there.
 """
@@ -75,7 +75,7 @@ def rates_row(doc: dict, name: str) -> str:
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--apps", default="notes,text_editor")
-    ap.add_argument("--limit", type=int, default=30, help="tasks per policy")
+    ap.add_argument("--limit", type=int, default=30, help="tasks per policy (0: all)")
     ap.add_argument("--workers", type=int, default=2)
     ap.add_argument("--out", type=Path, default=None)
     args = ap.parse_args()
@@ -85,7 +85,8 @@ def main() -> None:
         start = time.perf_counter()
         cli("build-splits", "--out", str(tmp / "tasks"), "--apps", args.apps)
         common = ["--tasks", str(tmp / "tasks"), "--split", "calibration", "--apps", args.apps]
-        common += ["--limit", str(args.limit), "--workers", str(args.workers), "--max-steps", "25"]
+        common += ["--workers", str(args.workers), "--max-steps", "25"]
+        common += ["--limit", str(args.limit)] if args.limit else []
         cli("rollout", *common, "--policy", "oracle", "--epsilon", "0.3", "--out", str(tmp / "eps"))
         cli("rollout", *common, "--policy", "near-miss", "--out", str(tmp / "nm"))
         rolled = time.perf_counter() - start

@@ -32,6 +32,17 @@ from cua_bench.errors import CuaBenchError
 )
 @click.option("--seed", type=int, default=None, help="The judge's seed (its seed= argument).")
 @click.option(
+    "--device",
+    default=None,
+    help="Where a model judge runs (its device= argument): auto, cpu, cuda, cuda:N, mps.",
+)
+@click.option(
+    "--dtype",
+    type=click.Choice(["auto", "float32", "bfloat16", "float16"]),
+    default=None,
+    help="A model judge's weight dtype (its dtype= argument).",
+)
+@click.option(
     "--split",
     type=click.Choice(["calibration", "rl_train", "rl_test", "any"]),
     default="calibration",
@@ -50,6 +61,8 @@ def judge(
     judge_name: str,
     judge_args: tuple[str, ...],
     seed: int | None,
+    device: str | None,
+    dtype: str | None,
     split: str,
     batch_size: int,
 ) -> None:
@@ -67,6 +80,8 @@ def judge(
         --judge-arg e_plus=0.174 --judge-arg e_minus=0.125 --seed 1
       cua-bench judge --logs logs/calib --judge simulated --judge-arg e_plus.linux=0.52 \\
         --judge-arg near_miss_e_minus=0.5 --judge-arg soft=true --split any
+      cua-bench judge --logs logs/calib --judge hf \\
+        --judge-arg model=Qwen/Qwen2-VL-7B-Instruct --device cuda --dtype bfloat16
     """
     from cua_bench.judges import make_judge
     from cua_bench.logs import FinalFrames, LogReader, UnverifiedLogWarning
@@ -75,7 +90,7 @@ def judge(
     warnings.simplefilter("ignore", UnverifiedLogWarning)
     if not logs.is_dir():
         raise CuaBenchError(f"--logs {logs}: no such log directory")
-    judge_obj = make_judge(judge_name, judge_args, seed=seed)
+    judge_obj = make_judge(judge_name, judge_args, seed=seed, device=device, dtype=dtype)
     judge_id = judge_obj.judge_id()
     reader = LogReader(logs)
     k = getattr(judge_obj, "frames", 1)

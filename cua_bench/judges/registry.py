@@ -122,22 +122,30 @@ def parse_args(params: Iterable[Param], raw: Mapping[str, str]) -> dict[str, Any
 
 
 def make_judge(
-    name: str, args: Iterable[str] | Mapping[str, str] = (), *, seed: int | None = None
+    name: str,
+    args: Iterable[str] | Mapping[str, str] = (),
+    *,
+    seed: int | None = None,
+    device: str | None = None,
+    dtype: str | None = None,
 ) -> Judge:
     """Build the judge registered as ``name`` from ``key=value`` strings (or a mapping).
 
-    ``seed`` (the CLI's ``--seed``) sets the ``seed`` argument of judges that have one;
-    giving it both ways with different values is refused.
+    ``seed``, ``device`` and ``dtype`` (the CLI's ``--seed``, ``--device``, ``--dtype``)
+    set the argument of that name of judges that have one; a judge without it refuses
+    the option, and giving it both ways with different values is refused.
     """
     if name not in _JUDGES:
         raise JudgeArgError(f"unknown judge {name!r}; registered: {', '.join(sorted(_JUDGES))}")
     cls = _JUDGES[name]
     raw = dict(args) if isinstance(args, Mapping) else split_args(args)
     values = parse_args(cls.params, raw)
-    if seed is not None:
-        if "seed" not in values:
-            raise JudgeArgError(f"judge {name!r} takes no seed")
-        if "seed" in raw and values["seed"] != seed:
-            raise JudgeArgError(f"judge argument seed={raw['seed']} conflicts with --seed {seed}")
-        values["seed"] = seed
+    for key, given in (("seed", seed), ("device", device), ("dtype", dtype)):
+        if given is None:
+            continue
+        if key not in values:
+            raise JudgeArgError(f"judge {name!r} takes no {key}")
+        if key in raw and values[key] != given:
+            raise JudgeArgError(f"judge argument {key}={raw[key]} conflicts with --{key} {given}")
+        values[key] = given
     return cls(values)

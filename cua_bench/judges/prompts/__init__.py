@@ -31,6 +31,7 @@ OS_DISPLAY = {
 
 _FILE = re.compile(r"(?P<name>[a-z0-9_]+(?:-[a-z0-9_]+)*)-v(?P<n>[0-9]+)\.txt\Z")
 _TOKEN = re.compile(r"\{\{(OS|INSTRUCTION)\}\}")
+_BOOLEAN_FLAG = re.compile(r'"completed"\s*:\s*(?:true|false)\b', re.IGNORECASE)
 
 
 class PromptError(CuaBenchError):
@@ -53,6 +54,13 @@ class Prompt:
     def identity(self) -> str:
         """Version plus a short hash of the text: what a judge's identity records."""
         return f"{self.version}@{self.sha256[:12]}"
+
+    @property
+    def flag_values(self) -> tuple[str, str]:
+        """How the answer writes (done, not done) after ``"completed": ``: ``('true',
+        'false')`` for a prompt whose answer format shows ``"completed": true`` or
+        ``false``, else ``('1', '0')`` (the paper's format)."""
+        return ("true", "false") if _BOOLEAN_FLAG.search(self.text) else ("1", "0")
 
     def render(self, instruction: str, os_name: str) -> str:
         """The prompt for one episode, the OS id (``macos``) shown as its display name."""
