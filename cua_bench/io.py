@@ -27,22 +27,35 @@ def _umask_mode(mode: int) -> int:
 
 @contextmanager
 def atomic_directory(out: str | Path, *, overwrite: bool = False) -> Iterator[Path]:
-    """Yield a fresh temporary directory that replaces ``out`` when the block succeeds."""
+    """Yield a fresh temporary directory that replaces ``out`` when the block succeeds.
+
+    The temporary is ``.<name>.<pid>.<random>.tmp`` beside ``out``; one a killed run
+    left (its pid no longer alive) is removed by the next run for the same ``out``. With
+    ``overwrite`` the old ``out`` is swapped for the new one in one step
+    (renameat2(RENAME_EXCHANGE)), so a kill at any moment leaves the old or the new
+    output, never none.
+    """
     out = Path(out)
     if out.exists() and not out.is_dir():
         raise CuaBenchError(f"{out} exists and is not a directory")
     if out.exists() and not overwrite:
         raise CuaBenchError(f"{out} already exists; pass --overwrite to replace it")
     out.parent.mkdir(parents=True, exist_ok=True)
-    tmp = Path(tempfile.mkdtemp(prefix=f".{out.name}.", suffix=".tmp", dir=out.parent))
+    remove_stale_temporaries(out)
+    tmp = Path(
+        tempfile.mkdtemp(prefix=f".{out.name}.{os.getpid()}.", suffix=".tmp", dir=out.parent)
+    )
     try:
         yield tmp
         os.chmod(tmp, _umask_mode(0o777))
         if overwrite and out.exists():
-            old = out.parent / f".{out.name}.{uuid.uuid4().hex[:8]}.old"
-            out.rename(old)
-            tmp.rename(out)
-            shutil.rmtree(old, ignore_errors=True)
+            if rename_exchange(tmp, out):
+                shutil.rmtree(tmp, ignore_errors=True)  # it holds the old output now
+            else:
+                old = out.parent / f".{out.name}.{os.getpid()}.{uuid.uuid4().hex[:8]}.tmp"
+                out.rename(old)
+                tmp.rename(out)
+                shutil.rmtree(old, ignore_errors=True)
         elif not rename_noreplace(tmp, out):
             raise CuaBenchError(
                 f"{out} appeared while this command ran (another run writing it?); "
@@ -53,8 +66,58 @@ def atomic_directory(out: str | Path, *, overwrite: bool = False) -> Iterator[Pa
         raise
 
 
+def _pid_alive(pid: int) -> bool:
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return False
+    except PermissionError:  # someone else's live process
+        return True
+    return True
+
+
+def remove_stale_temporaries(out: Path) -> list[Path]:
+    """Remove the temporaries of ``out`` (``.<name>.<pid>.*.tmp``) whose process is gone;
+    the ones removed. A live run's temporary is never touched."""
+    removed = []
+    prefix = f".{out.name}."
+    try:
+        siblings = list(out.parent.iterdir())
+    except OSError:
+        return removed
+    for path in siblings:
+        name = path.name
+        if not (name.startswith(prefix) and name.endswith(".tmp")):
+            continue
+        pid_text = name[len(prefix) :].split(".", 1)[0]
+        if not pid_text.isdigit() or _pid_alive(int(pid_text)):
+            continue
+        if path.is_dir() and not path.is_symlink():
+            shutil.rmtree(path, ignore_errors=True)
+        else:
+            path.unlink(missing_ok=True)
+        removed.append(path)
+    return removed
+
+
 _RENAME_NOREPLACE = 1  # linux/fs.h
+_RENAME_EXCHANGE = 2
 _AT_FDCWD = -100
+
+
+def rename_exchange(src: Path, dst: Path) -> bool:
+    """Swap ``src`` and ``dst`` atomically (Linux renameat2(RENAME_EXCHANGE)); False
+    where the system or filesystem lacks it (the caller falls back to two renames)."""
+    libc = _libc()
+    if libc is None or not hasattr(libc, "renameat2"):
+        return False
+    res = libc.renameat2(_AT_FDCWD, os.fsencode(src), _AT_FDCWD, os.fsencode(dst), _RENAME_EXCHANGE)
+    if res == 0:
+        return True
+    err = ctypes.get_errno()
+    if err in (errno.ENOSYS, errno.EINVAL):
+        return False
+    raise OSError(err, os.strerror(err), str(dst))
 
 
 def rename_noreplace(src: Path, dst: Path) -> bool:

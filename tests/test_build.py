@@ -177,3 +177,4 @@ def test_an_interrupted_build_leaves_no_output_and_a_rerun_succeeds(tmp_path, si
     rerun = subprocess.run([*args, "--apps", "notes"], capture_output=True, text=True)
     assert rerun.returncode == 0, rerun.stderr
     assert datasets.load_dataset(str(out))["calibration"].num_rows == 60
+    assert [p.name for p in tmp_path.iterdir()] == ["tasks"]  # a killed run's temporary too

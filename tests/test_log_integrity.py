@@ -233,6 +233,12 @@ def test_a_log_from_before_checksums_reads_and_is_reported_once(tmp_path):
     assert len(ids) == 3 and steps == [2, 2, 2]
     assert summaries.column("verdicts").to_pylist()[0][0]["verdict"] == "yes"
     assert [type(w.message) for w in caught] == [UnverifiedLogWarning]
+    assert caught[0].filename == __file__  # it points at the caller, not at the reader
+    for read in (lambda r: r.summaries(), lambda r: r.table("episodes"), lambda r: r.verdicts()):
+        with warnings.catch_warnings(record=True) as again:
+            warnings.simplefilter("always")
+            read(LogReader(root))
+        assert [w.filename for w in again] == [__file__]
     assert len(reader.unverified_shards) == 4
     report = recover(root)
     assert len(report.unverified) == 4 and not report.set_aside

@@ -1,5 +1,5 @@
 """``python -m cua_bench.cli`` runs the ``cua-bench`` command."""
 
-from cua_bench.cli.main import main
+from cua_bench.console import main
 
-main(prog_name="cua-bench")
+main()

@@ -9,6 +9,7 @@ Every column read is verified against its checksum; shards written before checks
 
 from __future__ import annotations
 
+import sys
 import warnings
 from collections import defaultdict
 from collections.abc import Iterator, Sequence
@@ -116,6 +117,18 @@ def _grouped(table: pa.Table, ids: pa.ChunkedArray, item: pa.StructType) -> pa.L
     return pa.ListArray.from_arrays(offsets, values, type=pa.list_(item))
 
 
+_LOGS_DIR = str(Path(__file__).resolve().parent)
+
+
+def _caller_level() -> int:
+    """The ``stacklevel`` that points a warning at the first frame outside
+    ``cua_bench.logs``: the user's call, however deep the public method went."""
+    frame, level = sys._getframe(1), 1
+    while frame is not None and str(Path(frame.f_code.co_filename).resolve().parent) == _LOGS_DIR:
+        frame, level = frame.f_back, level + 1
+    return level
+
+
 class UnverifiedLogWarning(UserWarning):
     """A log holds shards written before checksums: they cannot be verified."""
 
@@ -139,7 +152,7 @@ class LogReader:
                 f"{self.root}: shards written before log format 2 carry no checksums and "
                 f"are read unverified (first: {sorted(new)[0]})",
                 UnverifiedLogWarning,
-                stacklevel=3,
+                stacklevel=_caller_level(),
             )
         self.unverified_shards |= new
 
