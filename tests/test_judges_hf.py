@@ -29,9 +29,8 @@ from cua_bench.judges import (
 )
 from cua_bench.judges.prompts import Prompt
 from cua_bench.logs import LogReader, LogWriter
-from cua_bench.schema import Episode
 
-from logfixtures import TASK
+from logfixtures import TASK, episode
 
 FLAG_FIRST = '{"completed": 0, "reason": "nothing on screen shows it"}'
 REASON_FIRST = ['{"reason": "the file is saved", ', '"completed": 1}']
@@ -307,21 +306,13 @@ def test_a_prompt_that_asks_for_true_or_false_is_probed_on_true_and_false(ckpt):
 
 def test_cli_judges_a_log_with_the_hf_judge_and_a_rerun_appends_nothing(ckpt, tmp_path):
     logs = tmp_path / "logs"
+    task = TASK.model_copy(update={"split": "calibration"})
     with LogWriter(logs) as w:
         for i in range(3):
-            task = TASK.model_copy(update={"split": "calibration"})
-            ep = Episode(
-                episode_id=f"r/{task.task_id}#{i}",
-                task=task,
-                env_id="cua-bench/sim-v0",
-                policy_id="oracle",
-                seed=i,
-                num_steps=0,
-                outcome="finished",
-                success=True,
-                final_screenshot=png(shade=40 * i),
+            ep, _ = episode(i, n_steps=0)
+            w.write_episode(
+                ep.model_copy(update={"task": task, "final_screenshot": png(shade=40 * i)}), []
             )
-            w.write_episode(ep, [])
     args = ["judge", "--logs", str(logs), "--judge", "hf", "--judge-arg", f"model={ckpt['flag']}"]
     res = run_cli(*args, "--device", "cpu", "--dtype", "float32", "--batch-size", "2")
     assert res.returncode == 0, res.stderr
