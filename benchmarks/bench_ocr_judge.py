@@ -10,8 +10,12 @@ with `ocr` at frames=1 and frames=3 (one OCR cache for all), and prints side by 
 - the false-positive rate on near misses beside the rate on epsilon-oracle failures.
 
     python benchmarks/bench_ocr_judge.py [--apps notes,text_editor] [--limit 30 | 0] [--out DIR]
+        [--frames 1,3] [--cache-dir DIR]
 
-With --out the K = 1 report (calibration.json, report.md, heatmap) is kept there.
+With --out the K = 1 report (calibration.json, report.md, heatmap) is kept there. OCR
+takes about 1.5 s per frame here (the 720 calibration tasks at K = 1 and 3: about 4,300
+frames); --cache-dir keeps the OCR results so a rerun over more apps reads only the new
+frames.
 """
 
 from __future__ import annotations
@@ -78,7 +82,12 @@ def main() -> None:
     ap.add_argument("--limit", type=int, default=30, help="tasks per policy (0: all)")
     ap.add_argument("--workers", type=int, default=2)
     ap.add_argument("--out", type=Path, default=None)
+    ap.add_argument("--frames", default="1,3", help="the K values to judge at, e.g. 1 or 1,3")
+    ap.add_argument(
+        "--cache-dir", type=Path, default=None, help="keep the OCR cache here (reused by reruns)"
+    )
     args = ap.parse_args()
+    ks = sorted({int(k) for k in args.frames.split(",")})
     console = Console(width=150)
     tmp = Path(tempfile.mkdtemp(prefix="bench-ocr-"))
     try:
@@ -90,9 +99,9 @@ def main() -> None:
         cli("rollout", *common, "--policy", "oracle", "--epsilon", "0.3", "--out", str(tmp / "eps"))
         cli("rollout", *common, "--policy", "near-miss", "--out", str(tmp / "nm"))
         rolled = time.perf_counter() - start
-        cache = tmp / "ocr-cache"
+        cache = args.cache_dir or tmp / "ocr-cache"
         for logs in (tmp / "eps", tmp / "nm"):
-            for k in (1, 3):
+            for k in ks:
                 cli(
                     "judge",
                     "--logs",
