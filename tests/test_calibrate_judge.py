@@ -80,7 +80,14 @@ def test_the_same_seed_gives_the_same_calibration_and_the_api_corrects_with_it(j
     raw = cal.correct("yes", mode="raw", os="linux", app="notes")
     assert raw.reward == 1.0 and raw.corrected_with is None
     low = cal.correct("yes", rates_at="lower", os="linux", app="notes")
-    assert low.d == pytest.approx(s := a["strata"]["linux/notes"]["d_interval_used"][0]) and s > 0
+    high = cal.correct("yes", rates_at="upper", os="linux", app="notes")
+    ln = a["strata"]["linux/notes"]
+    iv = {k: ln[k].get("task_bootstrap") or ln[k]["posterior"] for k in ("e_plus", "e_minus")}
+    # both rates at the ends that give D its lower (upper) bound, D from them
+    assert (low.e_plus, low.e_minus) == (iv["e_plus"][1], iv["e_minus"][1])
+    assert (high.e_plus, high.e_minus) == (iv["e_plus"][0], iv["e_minus"][0])
+    assert low.d == pytest.approx(1 - low.e_plus - low.e_minus) and 0 < low.d < high.d
+    assert low.reward == pytest.approx((1 - low.e_minus) / low.d)
     with pytest.raises(CalibrationError, match="soft"):
         cal.correct(probability=0.7, mode="soft-corrected", os="linux")
 

@@ -191,23 +191,40 @@ class Calibration:
         return self.strata[name]
 
     def rates(self, stratum: str, rates_at: str = "estimate") -> dict[str, float]:
-        """e+, e-, D used to correct episodes of ``stratum`` (shrunk below the root)."""
+        """e+, e-, D used to correct episodes of ``stratum`` (shrunk below the root).
+
+        ``lower`` / ``upper`` put both rates at the ends of their 95% intervals that give
+        D its lower / upper bound (e+ and e- at their upper ends for D's lower bound; the
+        task-bootstrap intervals where tasks repeat, else the Beta posterior ones), and D
+        = 1 - e+ - e- from them, so the corrected reward stays (r~ - e-) / D with rates
+        that belong together."""
         if rates_at not in RATES_AT:
             raise CalibrationError(f"rates_at {rates_at!r}: choose from {', '.join(RATES_AT)}")
         src = self._source(stratum)
-        shrunk = src.get("shrunk")
-        ep = shrunk["e_plus"] if shrunk else src["e_plus"]["estimate"]
-        em = shrunk["e_minus"] if shrunk else src["e_minus"]["estimate"]
-        d = 1 - ep - em
-        if rates_at != "estimate":
-            bounds = src.get("d_interval_used")
-            if not bounds:
+        if rates_at == "estimate":
+            shrunk = src.get("shrunk")
+            ep = shrunk["e_plus"] if shrunk else src["e_plus"]["estimate"]
+            em = shrunk["e_minus"] if shrunk else src["e_minus"]["estimate"]
+        else:
+            end = 1 if rates_at == "lower" else 0
+            ends = []
+            for key in ("e_plus", "e_minus"):
+                rate = src[key]
+                interval = rate.get("task_bootstrap") or rate.get("posterior")
+                if not interval:
+                    raise CalibrationError(
+                        f"{self.source}: stratum {src['name']!r} has no interval for {key} "
+                        "(fractions without --n): only rates_at=estimate"
+                    )
+                ends.append(interval[end])
+            ep, em = ends
+            if 1 - ep - em <= 0:
                 raise CalibrationError(
-                    f"{self.source}: stratum {src['name']!r} has no interval for D "
-                    "(fractions without --n): only rates_at=estimate"
+                    f"{self.source}: stratum {src['name']!r}: D at the lower ends of its "
+                    f"rates' intervals is {1 - ep - em:.3f}, not > 0: too few episodes "
+                    "for a lower-bound run"
                 )
-            d = bounds[0] if rates_at == "lower" else bounds[1]
-        return {"stratum": src["name"], "e_plus": ep, "e_minus": em, "d": d}
+        return {"stratum": src["name"], "e_plus": ep, "e_minus": em, "d": 1 - ep - em}
 
     def correct(
         self,

@@ -311,7 +311,10 @@ class HFJudge(BaseJudge):
         if "pixel_values" in enc and enc["pixel_values"].is_floating_point():
             enc["pixel_values"] = enc["pixel_values"].to(self.model.dtype)
         with torch.inference_mode():
-            forced = self.model(**append_prefix(enc, self.probe.prefix_ids))
+            forced_inputs = append_prefix(enc, self.probe.prefix_ids)
+            if self._keeps_last_logits():  # a 7B's full logits: batch x 1,000+ x 152k
+                forced_inputs["logits_to_keep"] = 1
+            forced = self.model(**forced_inputs)
             probabilities = p_yes(forced.logits[:, -1, :], self.probe)
             if self.args["verdict_from"] == "probability":
                 return [JudgeOutput("yes" if p >= 0.5 else "no", p, None) for p in probabilities]
@@ -320,6 +323,12 @@ class HFJudge(BaseJudge):
             JudgeOutput(parse_verdict(reply).verdict, p, reply)
             for reply, p in zip(replies, probabilities, strict=True)
         ]
+
+    def _keeps_last_logits(self) -> bool:
+        """Whether the model's forward takes ``logits_to_keep`` (recent transformers)."""
+        import inspect
+
+        return "logits_to_keep" in inspect.signature(self.model.forward).parameters
 
     def _generate(self, enc: dict[str, Any]) -> list[str]:
         from transformers import GenerationConfig
