@@ -48,6 +48,7 @@ def _register() -> None:
     from cua_bench.cli.import_logs import import_logs
     from cua_bench.cli.judge import judge
     from cua_bench.cli.label import label
+    from cua_bench.cli.pretrain import pretrain
     from cua_bench.cli.rollout import rollout
     from cua_bench.cli.tasks import tasks
 
@@ -57,6 +58,7 @@ def _register() -> None:
     main.add_command(import_logs)
     main.add_command(judge)
     main.add_command(label)
+    main.add_command(pretrain)
     main.add_command(rollout)
     main.add_command(tasks)
 

@@ -46,10 +46,10 @@ def encode_batch(
     return screens, tokens, torch.tensor(list(budget_left), dtype=torch.float32)
 
 
-def instruction_of(model: PixelActorCritic, text: str) -> EncodedInstruction:
-    return encode_instruction(
-        text, buckets=model.config.buckets, max_tokens=model.config.max_tokens
-    )
+def instruction_of(model: PixelActorCritic | PixelConfig, text: str) -> EncodedInstruction:
+    """The instruction encoded for a model (or a model's config)."""
+    c = model if isinstance(model, PixelConfig) else model.config
+    return encode_instruction(text, buckets=c.buckets, max_tokens=c.max_tokens)
 
 
 def save_checkpoint(
