@@ -170,3 +170,32 @@ def test_it_plays_a_sim_episode_the_same_way_for_the_same_seed():
 
     assert play(3) == play(3)
     assert play(3) != play(4)
+
+
+def test_rollout_runs_a_pixel_checkpoint_and_refuses_a_bad_spec(tmp_path, catalog):
+    from cua_bench.logs import LogReader
+    from cua_bench.splits import build_splits
+
+    from conftest import run_cli
+
+    build_splits(tmp_path / "tasks", catalog, apps=["calculator"])
+    torch.manual_seed(0)
+    save_checkpoint(tmp_path / "ckpt", PixelActorCritic(PixelConfig()))
+    common = ["rollout", "--tasks", str(tmp_path / "tasks"), "--split", "rl_train", "--os", "linux"]
+    common += ["--width", "640", "--height", "400", "--max-steps", "3", "--limit", "2"]
+    res = run_cli(
+        *common, "--policy", f"pixel:{tmp_path / 'ckpt'}", "--out", str(tmp_path / "logs")
+    )
+    assert res.returncode == 0, res.stderr
+    steps = LogReader(tmp_path / "logs").steps_table(["logprob", "value", "raw_output"])
+    assert steps.num_rows >= 2
+    assert all(lp is not None and lp < 0 for lp in steps.column("logprob").to_pylist())
+    assert all(v is not None for v in steps.column("value").to_pylist())
+    manifest = json.loads((tmp_path / "logs" / "manifest.json").read_text())["manifest"]
+    assert manifest["policy_config"]["checkpoint"] == str(tmp_path / "ckpt")
+    bad = run_cli(
+        *common, "--policy", f"pixel:{tmp_path / 'nothing'}", "--out", str(tmp_path / "x")
+    )
+    assert bad.returncode == 2 and "is not a pixel policy checkpoint" in bad.stderr
+    bad = run_cli(*common, "--policy", "genius", "--out", str(tmp_path / "x"))
+    assert bad.returncode == 2 and "pixel:CHECKPOINT" in bad.stderr

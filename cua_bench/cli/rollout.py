@@ -36,9 +36,10 @@ from cua_bench.errors import CuaBenchError
 )
 @click.option(
     "--policy",
-    type=click.Choice(["oracle", "random", "near-miss"]),
     default="oracle",
     show_default=True,
+    help="oracle, random, near-miss, or pixel:CHECKPOINT (a `cua-bench pretrain` or "
+    "finetune checkpoint).",
 )
 @click.option(
     "--epsilon",
@@ -141,7 +142,10 @@ def rollout(
 
     # the run's notices report an unverified (pre-checksum) log once, as a warning line
     warnings.simplefilter("ignore", UnverifiedLogWarning)
+    from cua_bench.policies import check_policy_spec
+
     env_name = resolve_env(env_name)
+    policy = check_policy_spec(policy)
     in_split = [t for t in read_tasks(tasks_dir, split) if t.os in oses]
     _check_apps(apps, {t.app for t in in_split}, split, tasks_dir)
     tasks = [t for t in in_split if apps is None or t.app in apps]

@@ -78,12 +78,20 @@ def describe(err: BaseException) -> str:
 
 
 class EpisodeWorker:
-    """Runs work items into its own log shards."""
+    """Runs work items into its own log shards. Its policy is built once (a model
+    checkpoint is loaded once per worker, not per episode) and reset per episode."""
 
     def __init__(self, config: RolloutConfig) -> None:
         self.config = config
         self.env = make_env(config.env, **config.env_kwargs)
         self.writer = LogWriter(config.out)
+        self._policy: Any = None
+
+    def policy(self) -> Any:
+        if self._policy is None:
+            cfg = self.config
+            self._policy = make_policy(cfg.policy, epsilon=cfg.epsilon, max_steps=cfg.max_steps)
+        return self._policy
 
     def run(
         self,
@@ -93,7 +101,7 @@ class EpisodeWorker:
         heartbeat: Callable[[], None] | None = None,
     ) -> EpisodeSummary:
         cfg = self.config
-        policy = make_policy(cfg.policy, epsilon=cfg.epsilon, max_steps=cfg.max_steps)
+        policy = self.policy()
         task = Task.model_validate(item.task)
         episode, steps = run_episode(
             self.env,
