@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import os
 import shutil
+import signal
 import subprocess
 import sys
 import textwrap
@@ -16,6 +17,13 @@ from cua_bench.tasks import load_catalog
 
 REPO = Path(__file__).resolve().parent.parent
 SHIPPED = default_catalog_dir()
+
+# A shell that starts pytest in the background without job control (`nohup ... &`)
+# makes it ignore SIGINT, and every command a test starts would inherit that and never
+# see the Ctrl-C the interrupt tests send. A handler (unlike SIG_IGN) is reset to the
+# default on exec, so the commands get Python's usual KeyboardInterrupt.
+if signal.getsignal(signal.SIGINT) == signal.SIG_IGN:
+    signal.signal(signal.SIGINT, signal.default_int_handler)
 
 
 @pytest.fixture(scope="session")
