@@ -8,6 +8,7 @@ nothing heavy itself, so the guard is in place before anything slow starts.
 
 from __future__ import annotations
 
+import signal
 import sys
 
 
@@ -17,4 +18,9 @@ def main() -> None:
     except KeyboardInterrupt:
         sys.stderr.write("error: interrupted\n")
         raise SystemExit(130) from None
-    group(prog_name="cua-bench")
+    try:
+        group(prog_name="cua-bench")
+    finally:
+        # The command is over (its exit code is set): a Ctrl-C while the interpreter
+        # shuts down must not turn it into death by SIGINT.
+        signal.signal(signal.SIGINT, signal.SIG_IGN)

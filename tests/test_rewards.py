@@ -4,7 +4,7 @@ corrected reward's unbiasedness at fixed rates, abstentions, and the refusals.""
 from __future__ import annotations
 
 import pytest
-from hypothesis import given, settings
+from hypothesis import assume, given, settings
 from hypothesis import strategies as st
 
 from cua_bench.calibrate import Calibration
@@ -96,9 +96,8 @@ def test_rates_at_lower_and_upper_move_both_rates_to_the_ends_of_their_intervals
 )
 def test_the_corrected_reward_is_unbiased_at_the_calibrations_rates(tp, fn, fp, tn):
     e_plus, e_minus = fn / (tp + fn), fp / (fp + tn)
-    if 1 - e_plus - e_minus < 0.05:
-        return  # refused as unusable: nothing to correct with
     cal = calibration(f"macos={tp},{fn},{fp},{tn}", judge=JUDGE.judge_id())
+    assume(cal.strata["macos"]["usable"])  # an unusable stratum is refused, not corrected
     rewarder = Rewarder.make("corrected", judge_id=JUDGE.judge_id(), calibration=cal)
     yes = rewarder.reward(EPISODE, verdict("yes")).reward
     no = rewarder.reward(EPISODE, verdict("no")).reward
