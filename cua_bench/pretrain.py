@@ -93,9 +93,16 @@ def load_demonstrations(logs: Path, config: PixelConfig) -> Demonstrations:
         png = shot.get("bytes") if isinstance(shot, dict) else shot  # the Image feature
         if row is None or not png:
             continue
-        rgb = _rgb(png)
+        try:
+            rgb = _rgb(png)
+            step_action = Action(**action)
+        except (OSError, ValueError, TypeError) as err:  # PIL's and pydantic's errors
+            first = str(err).strip().splitlines()[0] if str(err).strip() else type(err).__name__
+            raise CuaBenchError(
+                f"--logs {logs}: episode {eid}, step {index}: unreadable step ({first})"
+            ) from None
         enc = instruction_of(config, row["instruction"])
-        picked = from_action(config, Action(**action), enc, rgb.shape[1], rgb.shape[0])
+        picked = from_action(config, step_action, enc, rgb.shape[1], rgb.shape[0])
         if picked is None:
             skipped += 1
             continue

@@ -27,13 +27,19 @@ from __future__ import annotations
 
 from collections.abc import Mapping
 from dataclasses import dataclass
-from datetime import datetime, timezone
 from typing import Any
 
 from cua_bench.calibrate import Calibration
 from cua_bench.calibration import CalibrationError
 from cua_bench.errors import CuaBenchError
-from cua_bench.schema import GROUND_TRUTH_JUDGE, RATES_AT, REWARD_MODES, Reward, Verdict
+from cua_bench.schema import (
+    GROUND_TRUTH_JUDGE,
+    RATES_AT,
+    REWARD_MODES,
+    Reward,
+    Verdict,
+    utc_now,
+)
 
 NEEDS_CALIBRATION = ("raw-scaled", "corrected", "soft-corrected")
 
@@ -41,10 +47,6 @@ NEEDS_CALIBRATION = ("raw-scaled", "corrected", "soft-corrected")
 class RewardError(CuaBenchError):
     """A reward cannot be computed: a missing verdict or truth, a mismatched calibration,
     a mode its inputs do not support."""
-
-
-def _now() -> str:
-    return datetime.now(timezone.utc).isoformat(timespec="seconds")
 
 
 @dataclass(frozen=True)
@@ -159,6 +161,6 @@ class Rewarder:
             reward=float(value),
             run_id=self.run_id,
             raw_reward=kw.pop("raw"),
-            created_at=_now(),
+            created_at=utc_now(),
             **kw,
         )

@@ -25,6 +25,7 @@ import json
 import types
 import typing
 from collections.abc import Callable, Iterable
+from datetime import datetime, timezone
 from pathlib import Path
 from typing import Annotated, Any, ClassVar, Literal, Union
 
@@ -335,6 +336,11 @@ class Episode(Record):
     )
     started_at: str | None = doc("ISO 8601 UTC time the episode started.", default=None)
     ended_at: str | None = doc("ISO 8601 UTC time the episode ended.", default=None)
+
+
+def utc_now() -> str:
+    """The ``created_at`` of a record made now: ISO 8601 UTC, milliseconds."""
+    return datetime.now(timezone.utc).isoformat(timespec="milliseconds")
 
 
 class JudgeIdentity(Record):

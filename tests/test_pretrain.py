@@ -4,12 +4,18 @@ for a seed, and the CLI end to end."""
 
 from __future__ import annotations
 
+import os
+import shutil
+import signal
+import time
+
 import pytest
 
 from cua_bench.logs import LogReader, LogWriter
 from cua_bench.policies.pixel import PixelConfig, load_checkpoint
 from cua_bench.pretrain import load_demonstrations, pretrain
 
+import rolloutproc as rp
 from conftest import run_cli
 from logfixtures import episode
 
@@ -84,3 +90,45 @@ def test_cli_end_to_end_and_its_refusals(demos, tmp_path):
     assert res.returncode == 2
     assert "no successful rl_train step to clone" in res.stderr and "calibration 1" in res.stderr
     assert not (tmp_path / "x").exists()
+
+
+@pytest.mark.parametrize("sig", [signal.SIGINT, signal.SIGKILL])
+def test_an_interrupted_pretrain_writes_no_checkpoint_and_a_rerun_succeeds(demos, tmp_path, sig):
+    out = tmp_path / "ckpt"
+    proc = rp.start("pretrain", "--logs", str(demos), "--out", str(out), "--epochs", "500")
+    try:
+        time.sleep(6)  # past start-up and loading, into the epochs
+        assert proc.poll() is None, proc.communicate()
+        os.killpg(proc.pid, sig)
+        code, _, err = rp.finish(proc)
+    finally:
+        rp.kill_all(proc.pid)
+    if sig == signal.SIGINT:
+        assert code == 130 and err.strip().splitlines()[-1] == "error: interrupted", err
+    else:
+        assert code == -signal.SIGKILL
+    assert list(tmp_path.iterdir()) == []
+    rerun = run_cli("pretrain", "--logs", str(demos), "--out", str(out), "--epochs", "1")
+    assert rerun.returncode == 0, rerun.stderr
+    assert [p.name for p in tmp_path.iterdir()] == ["ckpt"]
+
+
+def test_a_damaged_step_screenshot_is_named(demos, tmp_path):
+    from cua_bench.schema import Action, Step
+
+    logs = tmp_path / "logs"
+    shutil.copytree(demos, logs)
+    ep = next(e for e in LogReader(logs).episodes() if e.task.split == "rl_train")
+    ep = ep.model_copy(update={"episode_id": ep.episode_id + "-damaged", "num_steps": 1})
+    with LogWriter(logs) as w:
+        bad = Step(
+            episode_id=ep.episode_id,
+            index=0,
+            screenshot=b"\x89PNG\r\n\x1a\n garbage",
+            action=Action(kind="finished"),
+        )
+        w.write_episode(ep, [bad])
+    res = run_cli("pretrain", "--logs", str(logs), "--out", str(tmp_path / "x"))
+    assert res.returncode == 2
+    assert f"episode {ep.episode_id}, step 0: unreadable step" in res.stderr
+    assert "Traceback" not in res.stderr and not (tmp_path / "x").exists()

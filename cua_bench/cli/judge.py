@@ -4,7 +4,6 @@ from __future__ import annotations
 
 import time
 import warnings
-from datetime import datetime, timezone
 from pathlib import Path
 from typing import Any
 
@@ -215,7 +214,9 @@ def judge_batch(
         )
     identity = judge_obj.identity()
     judged = judge_obj.judged_frame() if hasattr(judge_obj, "judged_frame") else FINAL_FRAME
-    now = datetime.now(timezone.utc).isoformat(timespec="milliseconds")
+    from cua_bench.schema import utc_now
+
+    now = utc_now()
     verdicts = [
         Verdict(
             episode_id=item.episode_id,

@@ -34,6 +34,7 @@ and the probe. Device and batch size are not in it.
 from __future__ import annotations
 
 import hashlib
+import inspect
 import io
 from pathlib import Path
 from typing import Any
@@ -194,6 +195,10 @@ class HFJudge(BaseJudge):
         self.device = _device_name(a["device"])
         self.dtype = _dtype_name(a["dtype"], self.device)
         self.processor, self.model = self._load()
+        # recent transformers keep only the logits asked for (the forced pass needs one)
+        self._last_logits_only = (
+            "logits_to_keep" in inspect.signature(self.model.forward).parameters
+        )
         self.probe: AnswerProbe = answer_probe(
             self.processor.tokenizer, self.prompt.flag_values, self.model_id
         )
@@ -312,7 +317,7 @@ class HFJudge(BaseJudge):
             enc["pixel_values"] = enc["pixel_values"].to(self.model.dtype)
         with torch.inference_mode():
             forced_inputs = append_prefix(enc, self.probe.prefix_ids)
-            if self._keeps_last_logits():  # a 7B's full logits: batch x 1,000+ x 152k
+            if self._last_logits_only:  # a 7B's full logits: batch x 1,000+ x 152k
                 forced_inputs["logits_to_keep"] = 1
             forced = self.model(**forced_inputs)
             probabilities = p_yes(forced.logits[:, -1, :], self.probe)
@@ -323,12 +328,6 @@ class HFJudge(BaseJudge):
             JudgeOutput(parse_verdict(reply).verdict, p, reply)
             for reply, p in zip(replies, probabilities, strict=True)
         ]
-
-    def _keeps_last_logits(self) -> bool:
-        """Whether the model's forward takes ``logits_to_keep`` (recent transformers)."""
-        import inspect
-
-        return "logits_to_keep" in inspect.signature(self.model.forward).parameters
 
     def _generate(self, enc: dict[str, Any]) -> list[str]:
         from transformers import GenerationConfig

@@ -19,12 +19,11 @@ import csv
 import io
 from collections.abc import Collection, Sequence
 from dataclasses import dataclass
-from datetime import datetime, timezone
 from pathlib import Path
 
 from cua_bench.errors import CuaBenchError
 from cua_bench.io import atomic_write_text
-from cua_bench.schema import Label
+from cua_bench.schema import Label, utc_now
 
 LABEL_COLUMNS = ("episode_id", "done", "labeller", "basis", "note")
 """Columns of a label CSV, in the order export writes them."""
@@ -134,7 +133,7 @@ def parse_labels_csv(
         )
     fallback = (labeller or "").strip() or None
     names = _header(path, rows[0][1], have_labeller=fallback is not None)
-    stamp = created_at or datetime.now(timezone.utc).isoformat(timespec="milliseconds")
+    stamp = created_at or utc_now()
     known = set(known_ids) if known_ids is not None else None
     seen: dict[tuple[str, str], tuple[int, Label]] = {}
     duplicates = 0

@@ -16,7 +16,6 @@ import io
 import time
 import traceback
 from collections.abc import Callable
-from datetime import datetime, timezone
 from typing import Any
 
 import numpy as np
@@ -24,7 +23,7 @@ from PIL import Image
 
 from cua_bench.policies.base import Policy
 from cua_bench.rollout.judgeability import JudgeabilityTable, success_visible_of
-from cua_bench.schema import Episode, Step, Task
+from cua_bench.schema import Episode, Step, Task, utc_now
 
 PNG_COMPRESS_LEVEL = 1  # fast: screenshots are flat UI colours that compress well anyway
 
@@ -43,10 +42,6 @@ def png_bytes(frame: Any) -> bytes:
 
 class EpisodeInterrupted(Exception):
     """The run was asked to stop: the episode in progress is abandoned, never logged."""
-
-
-def _now() -> str:
-    return datetime.now(timezone.utc).isoformat(timespec="milliseconds")
 
 
 def run_episode(
@@ -71,7 +66,7 @@ def run_episode(
     success_visible values by (task id, look); tasks it lacks ask the environment.
     """
     steps: list[Step] = []
-    started = _now()
+    started = utc_now()
     outcome, error, success, detail = "truncated", None, None, None
     passed: int | None = None
     total: int | None = None
@@ -117,7 +112,7 @@ def run_episode(
         outcome = "error"
         error = f"{type(err).__name__}: {err}\n{traceback.format_exc(limit=4)}"
         steps = [s for s in steps if s.screenshot is not None]
-    ended = _now()
+    ended = utc_now()
     config = dict(getattr(env, "config", {}))
     visible = (
         None
