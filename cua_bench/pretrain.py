@@ -28,11 +28,12 @@ from cua_bench.policies.pixel import (
     HEADS,
     PixelActorCritic,
     PixelConfig,
-    encode_screen,
+    downscale,
     from_action,
     instruction_of,
     log_prob,
     save_checkpoint,
+    token_ids,
 )
 from cua_bench.schema import Action
 
@@ -106,12 +107,9 @@ def load_demonstrations(logs: Path, config: PixelConfig) -> Demonstrations:
         if picked is None:
             skipped += 1
             continue
-        screens.append(
-            (encode_screen(rgb, config.width, config.height) * 255).round().to(torch.uint8)
-        )
-        ids = torch.zeros(config.max_tokens, dtype=torch.long)
-        ids[: len(enc.ids)] = torch.tensor(enc.ids, dtype=torch.long)
-        tokens.append(ids)
+        small = downscale(rgb, config.width, config.height)
+        screens.append(torch.from_numpy(small.copy()).permute(2, 0, 1))
+        tokens.append(token_ids(enc, config.max_tokens))
         max_steps = budgets.get(eid)
         budget.append(1.0 - index / max_steps if max_steps else 1.0)
         picks.append(picked)

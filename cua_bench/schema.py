@@ -77,6 +77,8 @@ ACTION_KINDS = (
 EPISODE_OUTCOMES = ("finished", "truncated", "error")
 REWARD_MODES = ("raw", "raw-scaled", "corrected", "soft-corrected", "ground-truth")
 RATES_AT = ("estimate", "lower", "upper")
+NORM_MODES = ("none", "global", "per-stratum")
+"""Return and advantage normalization of the trainer (``--return-norm``, ``--adv-norm``)."""
 LABEL_BASES = ("trajectory", "final_only")
 GROUND_TRUTH_JUDGE = "ground-truth"
 """Judge id of ground-truth reward rows (their calibration hash is empty)."""

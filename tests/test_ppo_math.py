@@ -119,6 +119,11 @@ def test_normalization_global_and_per_stratum():
     assert scaled.tolist() == pytest.approx((x / x.std(unbiased=False)).tolist(), rel=1e-5)
     with pytest.raises(ValueError, match="one stratum per step"):
         normalize(x, "per-stratum", strata[:3])
+    # a constant batch (no episode succeeded: every corrected reward -e-/D) keeps its
+    # scale instead of being divided by a zero spread
+    flat = torch.full((12,), -0.25)
+    assert normalize(flat, "global", center=False).tolist() == flat.tolist()
+    assert normalize(flat, "global").tolist() == [0.0] * 12
 
 
 def test_explained_variance():

@@ -190,9 +190,8 @@ def judge_batch(
 ) -> list:
     """Judge one batch of episode rows and append their verdicts (one shard, written
     through a partial file renamed when complete: a kill leaves earlier batches whole)."""
-    from cua_bench.judges import FINAL_FRAME, JudgeInput
+    from cua_bench.judges import JudgeInput, verdict_rows
     from cua_bench.logs import append_verdicts
-    from cua_bench.schema import Verdict
 
     inputs = [
         JudgeInput(
@@ -207,34 +206,12 @@ def judge_batch(
         )
         for r in rows
     ]
-    outputs = judge_obj.judge(inputs)
-    if len(outputs) != len(inputs):
-        raise CuaBenchError(
-            f"judge {judge_id} returned {len(outputs)} verdict(s) for {len(inputs)} episode(s)"
-        )
-    identity = judge_obj.identity()
-    judged = judge_obj.judged_frame() if hasattr(judge_obj, "judged_frame") else FINAL_FRAME
-    from cua_bench.schema import utc_now
-
-    now = utc_now()
-    verdicts = [
-        Verdict(
-            episode_id=item.episode_id,
-            judge_id=identity.judge_id(),
-            judge=identity,
-            verdict=out.verdict,
-            probability=out.probability,
-            raw_output=out.raw_output,
-            judged_frame=judged,
-            created_at=now,
-        )
-        for item, out in zip(inputs, outputs, strict=True)
-    ]
+    verdicts = verdict_rows(judge_obj, inputs, judge_obj.judge(inputs))
     for v in verdicts:
-        if v.judge_id != judge_obj.judge_id() or v.judge_id != judge_id:
+        if v.judge_id != judge_id:
             raise CuaBenchError(
                 f"verdict of episode {v.episode_id}: judge_id {v.judge_id} is not the "
-                f"judge's id {judge_obj.judge_id()} (its identity changed during the run)"
+                f"judge's id {judge_id} (its identity changed during the run)"
             )
     append_verdicts(logs, verdicts)
     return verdicts

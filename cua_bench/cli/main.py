@@ -44,6 +44,8 @@ def main() -> None:
 def _register() -> None:
     from cua_bench.cli.build_splits import build_splits
     from cua_bench.cli.calibrate_judge import calibrate_judge
+    from cua_bench.cli.evaluate import evaluate
+    from cua_bench.cli.finetune import finetune
     from cua_bench.cli.import_cmd import import_cmd
     from cua_bench.cli.import_logs import import_logs
     from cua_bench.cli.judge import judge
@@ -54,6 +56,8 @@ def _register() -> None:
 
     main.add_command(build_splits)
     main.add_command(calibrate_judge)
+    main.add_command(evaluate)
+    main.add_command(finetune)
     main.add_command(import_cmd)
     main.add_command(import_logs)
     main.add_command(judge)

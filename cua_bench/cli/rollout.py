@@ -5,6 +5,7 @@ from __future__ import annotations
 import time
 import warnings
 from pathlib import Path
+from typing import Any
 
 import click
 from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
@@ -134,11 +135,10 @@ def rollout(
       cua-bench rollout --tasks out/tasks --policy near-miss --apps text_editor --out logs/nm
       cua-bench rollout --tasks out/tasks --judgeability out/judgeability.parquet --out logs/o
     """
-    from cua_bench.envs.registry import env_id, resolve_env, supported_apps
+    from cua_bench.envs.registry import env_id, resolve_env
     from cua_bench.logs import UnverifiedLogWarning
-    from cua_bench.rollout import EpisodeSummary, RolloutConfig, run_rollout
+    from cua_bench.rollout import RolloutConfig
     from cua_bench.rollout.judgeability import read_judgeability
-    from cua_bench.splits import read_tasks
 
     # the run's notices report an unverified (pre-checksum) log once, as a warning line
     warnings.simplefilter("ignore", UnverifiedLogWarning)
@@ -146,20 +146,7 @@ def rollout(
 
     env_name = resolve_env(env_name)
     policy = check_policy_spec(policy)
-    in_split = [t for t in read_tasks(tasks_dir, split) if t.os in oses]
-    _check_apps(apps, {t.app for t in in_split}, split, tasks_dir)
-    tasks = [t for t in in_split if apps is None or t.app in apps]
-    can_run = set(supported_apps(env_name))
-    runnable = [t for t in tasks if t.app in can_run]
-    skipped = len(tasks) - len(runnable)
-    if limit is not None:
-        runnable = runnable[:limit]
-    if not runnable:
-        wanted = sorted({t.app for t in tasks})
-        raise CuaBenchError(
-            f"{env_name} supports none of the apps asked for ({', '.join(wanted) or 'none'}); "
-            f"it supports: {', '.join(sorted(can_run))}"
-        )
+    runnable, skipped = runnable_tasks(tasks_dir, split, env_name, oses, apps, limit)
     if skipped:
         click.echo(f"skipping {skipped} task(s) of apps {env_name} does not support", err=True)
     judgeability = {}
@@ -181,45 +168,18 @@ def rollout(
         max_steps=max_steps,
         judgeability=judgeability,
     )
-    counts = {"done": 0, "success": 0}
-    with Progress(
-        TextColumn("[bold]rollout"),
-        BarColumn(),
-        MofNCompleteColumn(),
-        TextColumn("{task.fields[rate]} ep/s  success {task.fields[success]}"),
-        TimeElapsedColumn(),
-        transient=False,
-    ) as progress:
-        bar = progress.add_task("rollout", total=None, rate="0.0", success="-")
-        start = time.perf_counter()
-
-        def on_plan(total: int, already: int) -> None:
-            progress.update(bar, total=total, completed=already)
-
-        def on_done(summary: EpisodeSummary) -> None:
-            counts["done"] += 1
-            counts["success"] += summary.success is True
-            elapsed = time.perf_counter() - start
-            progress.update(
-                bar,
-                advance=1,
-                rate=f"{counts['done'] / max(elapsed, 1e-9):.2f}",
-                success=f"{counts['success']}/{counts['done']}",
-            )
-
-        result = run_rollout(
-            runnable,
-            config,
-            episodes_per_task=episodes_per_task,
-            seed=seed,
-            workers=workers,
-            ray_address=ray_address,
-            resume=resume,
-            retry_errors=retry_errors,
-            heartbeat_timeout=worker_timeout,
-            on_done=on_done,
-            on_plan=on_plan,
-        )
+    result = run_with_progress(
+        "rollout",
+        runnable,
+        config,
+        episodes_per_task=episodes_per_task,
+        seed=seed,
+        workers=workers,
+        ray_address=ray_address,
+        resume=resume,
+        retry_errors=retry_errors,
+        heartbeat_timeout=worker_timeout,
+    )
     for line in result.notices:
         click.echo(f"warning: {line}", err=True)
     n, totals = len(result.episodes), result.totals
@@ -236,6 +196,70 @@ def rollout(
             "rerun them with --resume --retry-errors)",
             err=True,
         )
+
+
+def run_with_progress(label: str, tasks: list, config: Any, **run_kwargs: Any) -> Any:
+    """:func:`~cua_bench.rollout.run_rollout` under a progress bar (episodes, ep/s,
+    successes so far)."""
+    from cua_bench.rollout import EpisodeSummary, run_rollout
+
+    counts = {"done": 0, "success": 0}
+    with Progress(
+        TextColumn(f"[bold]{label}"),
+        BarColumn(),
+        MofNCompleteColumn(),
+        TextColumn("{task.fields[rate]} ep/s  success {task.fields[success]}"),
+        TimeElapsedColumn(),
+        transient=False,
+    ) as progress:
+        bar = progress.add_task(label, total=None, rate="0.0", success="-")
+        start = time.perf_counter()
+
+        def on_plan(total: int, already: int) -> None:
+            progress.update(bar, total=total, completed=already)
+
+        def on_done(summary: EpisodeSummary) -> None:
+            counts["done"] += 1
+            counts["success"] += summary.success is True
+            elapsed = time.perf_counter() - start
+            progress.update(
+                bar,
+                advance=1,
+                rate=f"{counts['done'] / max(elapsed, 1e-9):.2f}",
+                success=f"{counts['success']}/{counts['done']}",
+            )
+
+        return run_rollout(tasks, config, on_done=on_done, on_plan=on_plan, **run_kwargs)
+
+
+def runnable_tasks(
+    tasks_dir: Path,
+    split: str,
+    env_name: str,
+    oses: tuple[str, ...],
+    apps: tuple[str, ...] | None,
+    limit: int | None,
+) -> tuple[list, int]:
+    """The split's tasks after --os, --apps and --limit that ``env_name`` can run, and
+    how many it cannot (a clear error when it can run none)."""
+    from cua_bench.envs.registry import supported_apps
+    from cua_bench.splits import read_tasks
+
+    in_split = [t for t in read_tasks(tasks_dir, split) if t.os in oses]
+    _check_apps(apps, {t.app for t in in_split}, split, tasks_dir)
+    tasks = [t for t in in_split if apps is None or t.app in apps]
+    can_run = set(supported_apps(env_name))
+    runnable = [t for t in tasks if t.app in can_run]
+    skipped = len(tasks) - len(runnable)
+    if limit is not None:
+        runnable = runnable[:limit]
+    if not runnable:
+        wanted = sorted({t.app for t in tasks})
+        raise CuaBenchError(
+            f"{env_name} supports none of the apps asked for ({', '.join(wanted) or 'none'}); "
+            f"it supports: {', '.join(sorted(can_run))}"
+        )
+    return runnable, skipped
 
 
 def _check_apps(

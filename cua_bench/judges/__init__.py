@@ -13,6 +13,7 @@ from cua_bench.judges.base import (
     JudgeInput,
     JudgeOutput,
     judged_frame_name,
+    verdict_rows,
 )
 from cua_bench.judges.hf_judge import HFJudge  # registers "hf"
 from cua_bench.judges.ocr_judge import OCRJudge  # registers "ocr"
@@ -56,4 +57,5 @@ __all__ = [
     "parse_verdict",
     "prompt_versions",
     "register_judge",
+    "verdict_rows",
 ]

@@ -15,7 +15,8 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from typing import Literal, Protocol, runtime_checkable
 
-from cua_bench.schema import JudgeIdentity
+from cua_bench.errors import CuaBenchError
+from cua_bench.schema import JudgeIdentity, Verdict, utc_now
 
 FINAL_FRAME = "final_observation"
 """``Verdict.judged_frame`` of a verdict on the observation after the last action."""
@@ -94,3 +95,38 @@ class BaseJudge:
 
     def judge(self, batch: list[JudgeInput]) -> list[JudgeOutput]:
         raise NotImplementedError
+
+
+def verdict_rows(
+    judge: Judge, inputs: list[JudgeInput], outputs: list[JudgeOutput]
+) -> list[Verdict]:
+    """The verdict-table rows of one judged batch (``judge`` returned ``outputs`` for
+    ``inputs``); a judge that returned another number of outputs, or whose identity
+    changed meanwhile, is refused."""
+    if len(outputs) != len(inputs):
+        raise CuaBenchError(
+            f"judge {judge.judge_id()} returned {len(outputs)} verdict(s) for "
+            f"{len(inputs)} episode(s)"
+        )
+    identity = judge.identity()
+    judged = judge.judged_frame() if hasattr(judge, "judged_frame") else FINAL_FRAME
+    now = utc_now()
+    rows = [
+        Verdict(
+            episode_id=item.episode_id,
+            judge_id=identity.judge_id(),
+            judge=identity,
+            verdict=out.verdict,
+            probability=out.probability,
+            raw_output=out.raw_output,
+            judged_frame=judged,
+            created_at=now,
+        )
+        for item, out in zip(inputs, outputs, strict=True)
+    ]
+    if rows and rows[0].judge_id != judge.judge_id():
+        raise CuaBenchError(
+            f"judge_id {rows[0].judge_id} of the verdicts is not the judge's id "
+            f"{judge.judge_id()} (its identity changed during the run)"
+        )
+    return rows

@@ -46,7 +46,7 @@ def make_policy(
     if name.startswith("pixel:"):
         from cua_bench.policies.pixel import PixelPolicy
 
-        return PixelPolicy.load(name.split(":", 1)[1])
+        return PixelPolicy.load(name.split(":", 1)[1], max_steps=max_steps)
     known = ", ".join((*POLICIES, *MODEL_POLICIES))
     raise ValueError(f"unknown policy {name!r}; choose from {known}")
 

@@ -4,7 +4,9 @@
 uses each stratum's own (an OS, or an OS and app), so every stratum's steps are
 scaled alike; that cancels the cross-stratum weighting the correction changes
 (DESIGN section 3), so it is an explicit control, not the default. A stratum with
-fewer than ``min_steps`` steps uses the global statistics.
+fewer than ``min_steps`` steps uses the global statistics. A (near-)constant group is
+only centred, never divided by its near-zero spread (every reward of a batch equal, as
+when no episode succeeded, must not blow up).
 """
 
 from __future__ import annotations
@@ -13,9 +15,12 @@ from collections.abc import Sequence
 
 import torch
 
-NORMS = ("none", "global", "per-stratum")
+from cua_bench.schema import NORM_MODES
+
+NORMS = NORM_MODES
 MIN_STEPS = 8
 EPS = 1e-8
+MIN_STD = 1e-6
 
 
 def normalize(
@@ -35,7 +40,8 @@ def normalize(
         return x
 
     def scaled(v: torch.Tensor, mean: torch.Tensor, std: torch.Tensor) -> torch.Tensor:
-        return ((v - mean) if center else v) / (std + EPS)
+        spread = std + EPS if std > MIN_STD else torch.ones_like(std)
+        return ((v - mean) if center else v) / spread
 
     g_mean, g_std = x.mean(), x.std(unbiased=False)
     if how == "global":

@@ -1,7 +1,13 @@
 """The ``pixel`` policy: a small CNN actor-critic over screenshots and instruction words,
 a CPU-sized stand-in for a vision-language policy (see model.py)."""
 
-from cua_bench.policies.pixel.encode import EncodedInstruction, encode_instruction, encode_screen
+from cua_bench.policies.pixel.encode import (
+    EncodedInstruction,
+    downscale,
+    encode_instruction,
+    encode_screen,
+    screen_tensor,
+)
 from cua_bench.policies.pixel.model import (
     COMBOS,
     HEADS,
@@ -20,6 +26,7 @@ from cua_bench.policies.pixel.policy import (
     instruction_of,
     load_checkpoint,
     save_checkpoint,
+    token_ids,
 )
 
 __all__ = [
@@ -30,6 +37,7 @@ __all__ = [
     "PixelActorCritic",
     "PixelConfig",
     "PixelPolicy",
+    "downscale",
     "encode_batch",
     "encode_instruction",
     "encode_screen",
@@ -40,5 +48,7 @@ __all__ = [
     "log_prob",
     "sample",
     "save_checkpoint",
+    "screen_tensor",
+    "token_ids",
     "to_action",
 ]

@@ -49,9 +49,20 @@ def encode_instruction(text: str, *, buckets: int, max_tokens: int) -> EncodedIn
     return EncodedInstruction(ids, spans, text)
 
 
+def downscale(screenshot: np.ndarray, width: int, height: int) -> np.ndarray:
+    """(height, width, 3) uint8 of an (H, W, 3) uint8 screenshot (PIL bilinear): what
+    the policy sees, small enough to ship from an environment worker every step."""
+    img = Image.fromarray(np.asarray(screenshot, dtype=np.uint8))
+    if img.size != (width, height):
+        img = img.resize((width, height), Image.Resampling.BILINEAR)
+    return np.asarray(img, dtype=np.uint8)
+
+
+def screen_tensor(small: np.ndarray) -> torch.Tensor:
+    """(3, h, w) float tensor in [0, 1] of a downscaled (h, w, 3) uint8 screen."""
+    return torch.from_numpy(np.asarray(small, dtype=np.float32) / 255.0).permute(2, 0, 1)
+
+
 def encode_screen(screenshot: np.ndarray, width: int, height: int) -> torch.Tensor:
     """(3, height, width) float tensor in [0, 1] of an (H, W, 3) uint8 screenshot."""
-    img = Image.fromarray(np.asarray(screenshot, dtype=np.uint8)).resize(
-        (width, height), Image.Resampling.BILINEAR
-    )
-    return torch.from_numpy(np.asarray(img, dtype=np.float32) / 255.0).permute(2, 0, 1)
+    return screen_tensor(downscale(screenshot, width, height))

@@ -40,10 +40,15 @@ def encode_batch(
     """The model's three inputs for a batch of observations."""
     c = model.config
     screens = torch.stack([encode_screen(s, c.width, c.height) for s in screenshots])
-    tokens = torch.zeros(len(instructions), c.max_tokens, dtype=torch.long)
-    for i, enc in enumerate(instructions):
-        tokens[i, : len(enc.ids)] = torch.tensor(enc.ids, dtype=torch.long)
+    tokens = torch.stack([token_ids(enc, c.max_tokens) for enc in instructions])
     return screens, tokens, torch.tensor(list(budget_left), dtype=torch.float32)
+
+
+def token_ids(instruction: EncodedInstruction, max_tokens: int) -> torch.Tensor:
+    """(max_tokens,) long tensor of an instruction's token ids, 0-padded."""
+    ids = torch.zeros(max_tokens, dtype=torch.long)
+    ids[: len(instruction.ids)] = torch.tensor(instruction.ids[:max_tokens], dtype=torch.long)
+    return ids
 
 
 def instruction_of(model: PixelActorCritic | PixelConfig, text: str) -> EncodedInstruction:
@@ -102,9 +107,17 @@ class PixelPolicy:
 
     policy_id = "pixel"
 
-    def __init__(self, model: PixelActorCritic, *, greedy: bool = False, source: str = "") -> None:
+    def __init__(
+        self,
+        model: PixelActorCritic,
+        *,
+        greedy: bool = False,
+        source: str = "",
+        max_steps: int | None = None,
+    ) -> None:
         self.model = model.eval()
         self.greedy = greedy
+        self.episode_max_steps = max_steps
         self.config = {"policy": "pixel", "checkpoint": source, "greedy": greedy}
         self._generator = torch.Generator()
         self._instruction: EncodedInstruction | None = None
@@ -112,14 +125,17 @@ class PixelPolicy:
         self._step = 0
 
     @classmethod
-    def load(cls, path: str | Path, *, greedy: bool = False) -> PixelPolicy:
+    def load(
+        cls, path: str | Path, *, greedy: bool = False, max_steps: int | None = None
+    ) -> PixelPolicy:
         model, _meta, _extra = load_checkpoint(path)
-        return cls(model, greedy=greedy, source=str(path))
+        return cls(model, greedy=greedy, source=str(path), max_steps=max_steps)
 
     def reset(self, task: Task, env: Any, seed: int) -> None:
         self._generator.manual_seed(seed)
         self._instruction = instruction_of(self.model, task.instruction)
-        self._max_steps = getattr(env, "max_steps", None)
+        # the budget the trainer and pretrain feed the critic: 1 - step / max_steps
+        self._max_steps = self.episode_max_steps or getattr(env, "max_steps", None)
         self._step = 0
 
     def budget_left(self) -> float:
