@@ -53,9 +53,9 @@ def main() -> None:
     ap.add_argument("--max-new-tokens", type=int, default=16)
     args = ap.parse_args()
 
-    import tinyvlm
-
     from cua_bench.judges import JudgeInput, make_judge
+
+    import tinyvlm
 
     root = Path(tempfile.mkdtemp(prefix="bench-hf-"))
     # Scripted to write the same 8-token reply for every episode, so batched and single

@@ -7,12 +7,13 @@ import json
 import shutil
 
 import pytest
-from calibfixtures import judge_logs, write_calibration_logs
 from click.testing import CliRunner
 
 from cua_bench.calibrate import Calibration, calibrate_logs
 from cua_bench.calibration import CalibrationError
 from cua_bench.cli.main import main
+
+from calibfixtures import judge_logs, write_calibration_logs
 
 RATES = ["e_plus.macos=0.10", "e_minus.macos=0.20", "e_plus.windows=0.30", "e_minus.windows=0.05"]
 RATES += ["e_plus.linux=0.15", "e_minus.linux=0.15"]

@@ -59,7 +59,9 @@ def weights(ckpt: Path) -> dict[str, torch.Tensor]:
 
 def test_a_run_writes_logs_metrics_and_checkpoints(tasks_dir, tmp_path):
     out = tmp_path / "run"
-    res = run_cli(*tiny(tasks_dir, out, "--updates", "2", "--log-screenshots", "all"))
+    res = run_cli(
+        *tiny(tasks_dir, out, "--updates", "2", "--log-screenshots", "all", "--kl-coef", "0.1")
+    )
     assert res.returncode == 0, res.stderr
     assert "4 task(s) kept" in res.stderr and "other template" in res.stderr
     manifest = read_manifest(out / "logs")
@@ -86,6 +88,7 @@ def test_a_run_writes_logs_metrics_and_checkpoints(tasks_dir, tmp_path):
                 "env_steps_per_s", "failed_length", "early_finish_rate", "reward_raw_mean"):  # fmt: skip
         assert key in rows[0], key
     assert rows[0]["env_steps"] == sum(e.num_steps for e in eps if "/u1/" in e.episode_id)
+    assert rows[0]["kl_ref"] >= 0 and rows[1]["kl_ref"] > 0  # KL to the start, in the loss
     assert list((out / "tensorboard").iterdir())
     # a checkpoint's policy runs in rollout, and the trainer's config travels with it
     ckpt = out / "checkpoints" / "u000002"
@@ -231,11 +234,25 @@ def test_error_episodes_are_dropped_and_counted(tasks_dir):
     again = collect(pool, {"all": model}, items, cfg, torch.Generator().manual_seed(0),
                     lambda it: "all", torch.device("cpu"))  # fmt: skip
     assert [ep.picks for ep in again] == [ep.picks for ep in done]
+    # the training forward sees what the rollout saw: ratio 1 before any update
+    from cua_bench.finetune.loop import training_inputs
+    from cua_bench.policies.pixel import log_prob
+
+    screens, tokens, budget, picks = training_inputs(model.config, fine)
+    with torch.no_grad():
+        logits, values = model(screens.permute(0, 3, 1, 2).float() / 255, tokens, budget)
+    new = log_prob(model.config, logits, picks)
+    old = torch.tensor([lp for ep in fine for lp in ep.logps])
+    assert torch.allclose(new, old, atol=1e-5), (new - old).abs().max()
+    assert torch.allclose(values, torch.tensor([v for ep in fine for v in ep.values]), atol=1e-5)
 
 
 def test_per_os_trains_one_model_per_os_on_the_same_episodes(tasks_dir, tmp_path):
     both = "linux,windows"
-    res = run_cli(*tiny(tasks_dir, tmp_path / "per", "--updates", "1", "--per-os", os_name=both))
+    controls = ["--return-norm", "per-stratum", "--adv-norm", "per-stratum", "--target-kl", "1e-9"]
+    res = run_cli(
+        *tiny(tasks_dir, tmp_path / "per", "--updates", "1", "--per-os", *controls, os_name=both)
+    )
     assert res.returncode == 0, res.stderr
     res = run_cli(*tiny(tasks_dir, tmp_path / "one", "--updates", "1", os_name=both))
     assert res.returncode == 0, res.stderr
@@ -246,6 +263,35 @@ def test_per_os_trains_one_model_per_os_on_the_same_episodes(tasks_dir, tmp_path
     assert per["steps.linux"] + per["steps.windows"] == per["env_steps"]
     assert one["steps.all"] == one["env_steps"]
     assert per["episodes"] == one["episodes"]
+    assert per["epochs_run"] == 1 and one["epochs_run"] == 2  # --target-kl stopped it
     a = {e.episode_id.split("/", 1)[1] for e in LogReader(tmp_path / "per" / "logs").episodes()}
     b = {e.episode_id.split("/", 1)[1] for e in LogReader(tmp_path / "one" / "logs").episodes()}
     assert a == b  # the same stream of tasks and seeds
+
+
+def test_the_task_stream_is_seeded_and_start_states_can_be_fixed(tasks_dir):
+    cfg = FinetuneConfig(
+        tasks=str(tasks_dir), templates=TEMPLATES.split(","), os=["macos"], out="unused",
+        tasks_per_template=1,
+    )  # fmt: skip
+    tasks, counts = select_tasks(cfg)
+    assert sorted(t.template_id for t in tasks) == ["complete_reminder", "switch_mode"]
+    assert counts["tasks_dropped"]["over --tasks-per-template"] == 2
+
+    class Manifest:
+        def episode_id(self, task_id, k, update=None):
+            return f"run/u{update}/{task_id}#{k}"
+
+    fresh = TaskStream(tasks, seed=1)
+    a, b = fresh.items(3, 8, Manifest()), TaskStream(tasks, seed=1).items(3, 8, Manifest())
+    assert a == b and len({it.episode_id for it in a}) == 8
+    assert len({it.seed for it in a}) == 8  # a new start state every episode
+    assert TaskStream(tasks, seed=2).items(3, 8, Manifest()) != a
+    fixed = TaskStream(tasks, seed=1, seeds_per_task=1)
+    seeds = {}
+    for number in (1, 2, 3):
+        for it in fixed.items(number, 8, Manifest()):
+            seeds.setdefault(it.task.task_id, set()).add(it.seed)
+    assert all(len(s) == 1 for s in seeds.values()) and len(seeds) == 2
+    with pytest.raises(Exception, match="no task of 'calculator/nope'"):
+        select_tasks(FinetuneConfig(tasks=str(tasks_dir), templates=["calculator/nope"], out="x"))

@@ -15,12 +15,12 @@ import time
 from pathlib import Path
 
 import pytest
-from calibfixtures import judge_logs, write_calibration_logs
 
 from cua_bench.io import atomic_directory, remove_stale_temporaries
 from cua_bench.logs import LogReader
 
 import rolloutproc as rp
+from calibfixtures import judge_logs, write_calibration_logs
 
 FIXTURE = Path(__file__).parent / "fixtures" / "session_log"
 

@@ -15,7 +15,6 @@ import pytest
 pytest.importorskip("transformers")
 pytest.importorskip("torchvision")
 
-import tinyvlm
 from PIL import Image
 from test_cli import run_cli
 
@@ -30,6 +29,7 @@ from cua_bench.judges import (
 from cua_bench.judges.prompts import Prompt
 from cua_bench.logs import LogReader, LogWriter
 
+import tinyvlm
 from logfixtures import TASK, episode
 
 FLAG_FIRST = '{"completed": 0, "reason": "nothing on screen shows it"}'

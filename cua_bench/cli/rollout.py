@@ -39,8 +39,9 @@ from cua_bench.errors import CuaBenchError
     "--policy",
     default="oracle",
     show_default=True,
-    help="oracle, random, near-miss, or pixel:CHECKPOINT (a `cua-bench pretrain` or "
-    "finetune checkpoint).",
+    help="oracle, random, near-miss, pixel:CHECKPOINT (a `cua-bench pretrain` or finetune "
+    "checkpoint), openai:MODEL@BASE_URL (a UI-TARS model behind vLLM) or module:callable "
+    "(any Python agent).",
 )
 @click.option(
     "--epsilon",

@@ -34,7 +34,16 @@ class FinetuneConfig:
     templates: list[str] = opt(
         [], "Task templates to train on, as app/template (comma-separated; default all)."
     )
+    tasks_per_template: int = opt(
+        0, "Use only the first N tasks of each template after filters (0: all).", min=0
+    )
     limit: int = opt(0, "Use only the first N tasks after filters (0: all).", min=0)
+    seeds_per_task: int = opt(
+        0,
+        "Start states per task: episodes of a task draw their environment seed from N "
+        "fixed ones, as benchmarks with one snapshot per task do (0: a new seed every episode).",
+        min=0,
+    )
     # ---------------------------------------------------------------- environment
     env: str = opt("sim", "Environment: sim (the embedded simulated desktop).")
     width: int = opt(640, "Screen width of the environment.", min=640)

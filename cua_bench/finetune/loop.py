@@ -253,7 +253,7 @@ def train(
     device = _device(cfg)
     # 1. Tasks: the split, filtered to what the environment supports (counts reported).
     tasks, counts = select_tasks(cfg)
-    stream = TaskStream(tasks, cfg.seed)
+    stream = TaskStream(tasks, cfg.seed, cfg.seeds_per_task)
     # 2. Judge, calibration and the reward they give (refusing another judge's rates).
     judge, rewarder = make_judge_and_rewarder(cfg)
     # 3. Models: one, or one per OS, all from the same start; the frozen start is the
@@ -488,12 +488,7 @@ def ppo_update(
     strata = [s for s, n in zip(strata_ep, lengths, strict=True) for _ in range(n)]
     # 11. Advantages normalized over the whole batch (or per OS stratum), once.
     advantages = normalize(advantages, cfg.adv_norm, strata)
-    screens = torch.from_numpy(np.stack([x for ep in eps for x in ep.screens]))
-    tokens = torch.stack(
-        [token_ids(instruction_of(c, ep.item.task.instruction), c.max_tokens) for ep in eps]
-    ).repeat_interleave(torch.tensor(lengths), dim=0)
-    budget = torch.tensor([b for ep in eps for b in ep.budget])
-    picks = {h: torch.tensor([p[h] for ep in eps for p in ep.picks]) for h in HEADS}
+    screens, tokens, budget, picks = training_inputs(c, eps)
     n = len(old_logp)
     shuffle = torch.Generator().manual_seed(stable_seed(cfg.seed, "minibatch", number) % 2**63)
     stats: dict[str, list[float]] = {}
@@ -537,6 +532,19 @@ def ppo_update(
     return out
 
 
+def training_inputs(c: PixelConfig, eps: list[Collected]) -> tuple[torch.Tensor, ...]:
+    """The flat batch of every step of ``eps``: screens (N, h, w, 3) uint8, token ids,
+    budget left and the picked head indices, as the rollout saw them."""
+    lengths = torch.tensor([len(ep.picks) for ep in eps])
+    screens = torch.from_numpy(np.stack([x for ep in eps for x in ep.screens]))
+    tokens = torch.stack(
+        [token_ids(instruction_of(c, ep.item.task.instruction), c.max_tokens) for ep in eps]
+    ).repeat_interleave(lengths, dim=0)
+    budget = torch.tensor([b for ep in eps for b in ep.budget])
+    picks = {h: torch.tensor([p[h] for ep in eps for p in ep.picks]) for h in HEADS}
+    return screens, tokens, budget, picks
+
+
 def _sigterm_interrupts() -> Callable[[], None]:
     """SIGTERM stops the run like Ctrl-C."""
     if threading.current_thread() is not threading.main_thread():
@@ -549,4 +557,11 @@ def _sigterm_interrupts() -> Callable[[], None]:
     return lambda: signal.signal(signal.SIGTERM, old)
 
 
-__all__ = ["Collected", "TrainInterrupted", "TrainResult", "collect", "train"]
+__all__ = [
+    "Collected",
+    "TrainInterrupted",
+    "TrainResult",
+    "collect",
+    "train",
+    "training_inputs",
+]

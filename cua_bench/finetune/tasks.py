@@ -1,7 +1,8 @@
 """The trainer's tasks and the stream of episodes drawn from them.
 
 :func:`select_tasks` reads the split and keeps the tasks the environment supports
-(with ``--os``, ``--apps``, ``--templates`` and ``--limit``), counting what it kept
+(with ``--os``, ``--apps``, ``--templates``, ``--tasks-per-template`` and
+``--limit``), counting what it kept
 and dropped. :class:`TaskStream` orders them into an endless sequence of passes, each
 a fresh shuffle fixed by the run seed; update u takes the next
 ``episodes_per_update`` of it, so which episodes an update runs depends only on the
@@ -47,7 +48,9 @@ def select_tasks(cfg: Any) -> tuple[list[Task], dict[str, Any]]:
         close = difflib.get_close_matches(name, sorted(present), n=3)
         hint = f"; did you mean {' or '.join(close)}?" if close else ""
         raise CuaBenchError(f"--templates: no task of {name!r} in split {cfg.split}{hint}")
+    per_template: Counter[tuple[str, str, str | None]] = Counter()
     for t in in_split:
+        key = (t.os, t.app, t.template_id)
         if t.os not in cfg.os:
             counts["other OS"] += 1
         elif cfg.apps and t.app not in cfg.apps:
@@ -56,7 +59,10 @@ def select_tasks(cfg: Any) -> tuple[list[Task], dict[str, Any]]:
             counts["other template"] += 1
         elif t.app not in can_run:
             counts[f"app not supported by {env}"] += 1
+        elif cfg.tasks_per_template and per_template[key] >= cfg.tasks_per_template:
+            counts["over --tasks-per-template"] += 1
         else:
+            per_template[key] += 1
             kept.append(t)
     if cfg.limit and len(kept) > cfg.limit:
         counts["over --limit"] += len(kept) - cfg.limit
@@ -70,9 +76,18 @@ def select_tasks(cfg: Any) -> tuple[list[Task], dict[str, Any]]:
 class TaskStream:
     """Endless passes over the tasks, each pass shuffled by (seed, pass)."""
 
-    def __init__(self, tasks: list[Task], seed: int) -> None:
+    def __init__(self, tasks: list[Task], seed: int, seeds_per_task: int = 0) -> None:
         self.tasks = sorted(tasks, key=lambda t: t.task_id)
         self.seed = seed
+        self.seeds_per_task = seeds_per_task
+
+    def episode_seed(self, number: int, task_id: str, k: int) -> int:
+        """The environment seed of episode k of a task in update ``number``: a fresh one,
+        or one of the task's ``seeds_per_task`` start states, picked at random."""
+        if not self.seeds_per_task:
+            return stable_seed(self.seed, "episode", number, task_id, k) % 2**31
+        pick = stable_seed(self.seed, "start", number, task_id, k) % self.seeds_per_task
+        return stable_seed(self.seed, "start-state", task_id, pick) % 2**31
 
     def _at(self, index: int) -> Task:
         n = len(self.tasks)
@@ -95,6 +110,5 @@ class TaskStream:
             k = seen[task.task_id]
             seen[task.task_id] += 1
             eid = manifest.episode_id(task.task_id, k, update=number)
-            seed = stable_seed(self.seed, "episode", number, task.task_id, k) % 2**31
-            out.append(WorkItem(task, eid, seed))
+            out.append(WorkItem(task, eid, self.episode_seed(number, task.task_id, k)))
         return out

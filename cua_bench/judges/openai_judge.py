@@ -28,18 +28,18 @@ rerun with other values resumes the same verdicts.
 from __future__ import annotations
 
 import base64
-import hashlib
 import json
-import os
-import random
 import re
-import time
 from concurrent.futures import ThreadPoolExecutor
-from datetime import datetime, timezone
-from email.utils import parsedate_to_datetime
 from typing import Any
 
-from cua_bench.errors import CuaBenchError
+from cua_bench.chat import (  # noqa: F401 (re-exported: the judge's tests use them)
+    MAX_RETRY_AFTER,
+    NO_KEY,
+    ChatClient,
+    ChatRequestError,
+    retry_after_seconds,
+)
 from cua_bench.judges.base import BaseJudge, JudgeInput, JudgeOutput
 from cua_bench.judges.parsing import parse_verdict
 from cua_bench.judges.prompts import PromptError, load_prompt
@@ -55,18 +55,13 @@ FRAMES_NOTE = (
     "the screen after the agent's last action. Where the rules below say 'the "
     "screenshot', use all of them.\n\n"
 )
-NO_KEY = "EMPTY"
-"""Bearer token sent when the key variable is unset (vLLM's convention for no key)."""
-MAX_RETRY_AFTER = 120.0
-"""Longest wait honoured from a ``Retry-After`` header, in seconds."""
 MAX_RAW = 4000
 """Characters of a malformed response body kept as the raw output."""
-RETRY_STATUSES = frozenset({408, 409, 429, 500, 502, 503, 504})
 
 _ENV_NAME = re.compile(r"[A-Za-z_][A-Za-z0-9_]*\Z")
 
 
-class JudgeRequestError(CuaBenchError):
+class JudgeRequestError(ChatRequestError):
     """A judge request failed after its retries (or at once, for a client error)."""
 
 
@@ -74,26 +69,6 @@ def image_data_url(frame: bytes) -> str:
     """``data:image/...;base64,...`` of a frame (PNG unless its bytes say JPEG)."""
     mime = "image/jpeg" if frame[:3] == b"\xff\xd8\xff" else "image/png"
     return f"data:{mime};base64,{base64.b64encode(frame).decode('ascii')}"
-
-
-def retry_after_seconds(value: str | None) -> float | None:
-    """Seconds a ``Retry-After`` header asks for (delta seconds or an HTTP date), capped
-    at :data:`MAX_RETRY_AFTER`; None when absent or unreadable."""
-    if not value:
-        return None
-    try:
-        seconds = float(value.strip())
-    except ValueError:
-        try:
-            when = parsedate_to_datetime(value)
-        except (TypeError, ValueError):
-            return None
-        if when.tzinfo is None:
-            when = when.replace(tzinfo=timezone.utc)
-        seconds = (when - datetime.now(timezone.utc)).total_seconds()
-    if seconds != seconds:  # NaN
-        return None
-    return min(max(seconds, 0.0), MAX_RETRY_AFTER)
 
 
 def reply_text(body: str) -> str | None:
@@ -176,18 +151,15 @@ class OpenAIJudge(BaseJudge):
             abstain_as=self.args["abstain_as"],
             extra=extra,
         )
-        self._client = self._make_client(os.environ.get(self.args["api_key_env"]) or NO_KEY)
-
-    def _make_client(self, key: str) -> Any:
-        try:
-            import openai
-        except ImportError:
-            raise CuaBenchError(
-                "judge openai needs the openai package: pip install 'cua-bench[models]'"
-            ) from None
-        # Retries are ours (seeded jitter, Retry-After, one clear error at the end).
-        return openai.OpenAI(
-            base_url=self.base_url, api_key=key, timeout=self.args["timeout"], max_retries=0
+        self._chat = ChatClient(
+            self.base_url,
+            self.model,
+            api_key_env=self.args["api_key_env"],
+            timeout=self.args["timeout"],
+            retries=self.args["retries"],
+            backoff=self.args["backoff"],
+            who="judge openai",
+            error=JudgeRequestError,
         )
 
     def __repr__(self) -> str:
@@ -233,52 +205,13 @@ class OpenAIJudge(BaseJudge):
 
     def _request(self, item: JudgeInput) -> str:
         """The response body of one episode's request, retried as the arguments say."""
-        import openai
-
-        attempts = self.args["retries"] + 1
-        messages = self.messages(item)
-        for attempt in range(1, attempts + 1):
-            retry_after = None
-            try:
-                raw = self._client.chat.completions.with_raw_response.create(
-                    model=self.model,
-                    messages=messages,
-                    temperature=self.args["temperature"],
-                    max_tokens=self.args["max_tokens"],
-                )
-                return raw.text
-            except openai.APIStatusError as err:
-                status = err.status_code
-                what = f"HTTP {status}"
-                if status not in RETRY_STATUSES:
-                    raise self._failure(item, attempt, what) from None
-                if status == 429:
-                    retry_after = retry_after_seconds(err.response.headers.get("retry-after"))
-            except openai.APITimeoutError:
-                what = f"timed out after {self.args['timeout']:g} s"
-            except openai.APIConnectionError as err:
-                cause = type(err.__cause__).__name__ if err.__cause__ else "no response"
-                what = f"connection failed ({cause})"
-            if attempt == attempts:
-                raise self._failure(item, attempt, what)
-            time.sleep(self._delay(item.episode_id, attempt, retry_after))
-        raise AssertionError("the loop returns or raises")
+        return self._chat.complete(
+            self.messages(item),
+            key=item.episode_id,
+            what=f"episode {item.episode_id}",
+            temperature=self.args["temperature"],
+            max_tokens=self.args["max_tokens"],
+        )
 
     def _delay(self, episode_id: str, attempt: int, retry_after: float | None) -> float:
-        """Seconds before retry ``attempt`` + 1: the server's Retry-After if it gave one,
-        else exponential backoff with jitter seeded by (episode, attempt)."""
-        if retry_after is not None:
-            return retry_after
-        seed = hashlib.sha256(f"{episode_id}\x1f{attempt}".encode()).digest()
-        jitter = 0.5 + 0.5 * random.Random(seed).random()
-        return self.args["backoff"] * 2 ** (attempt - 1) * jitter
-
-    def _failure(self, item: JudgeInput, attempts: int, what: str) -> JudgeRequestError:
-        message = (
-            f"judge openai: POST {self.base_url}/chat/completions for episode "
-            f"{item.episode_id} failed after {attempts} attempt(s): {what}"
-        )
-        key = self._client.api_key  # a URL could hold it; it never reaches a message
-        if isinstance(key, str) and key and key != NO_KEY:
-            message = message.replace(key, "***")
-        return JudgeRequestError(message)
+        return self._chat.delay(episode_id, attempt, retry_after)

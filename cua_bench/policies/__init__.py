@@ -1,18 +1,22 @@
-"""Policies: scripted ones for data collection (oracle, random, near miss) and model
-policies named by a spec: ``pixel:CHECKPOINT`` (the pixel actor-critic of
-``cua_bench.policies.pixel``, loaded once per worker)."""
+"""Policies: scripted ones for data collection (oracle, random, near miss) and policies
+named by a spec, each built once per worker: ``pixel:CHECKPOINT`` (the pixel
+actor-critic of ``cua_bench.policies.pixel``), ``openai:MODEL@BASE_URL`` (a UI-TARS
+model behind vLLM, :mod:`cua_bench.policies.remote`) and ``module:callable`` (any Python
+agent, :mod:`cua_bench.policies.external`)."""
 
 from __future__ import annotations
 
 from typing import Any
 
 from cua_bench.policies.base import Policy, PolicyOutput
+from cua_bench.policies.external import SPEC, CallablePolicy, load_callable
+from cua_bench.policies.remote import OpenAIPolicy, parse_spec
 from cua_bench.policies.scripted import NearMissPolicy, OraclePolicy, RandomPolicy
 from cua_bench.policies.text import TextPolicy, replay
 from cua_bench.tasks.perturb import perturb_task
 
 POLICIES = ("oracle", "random", "near-miss")
-MODEL_POLICIES = ("pixel:CHECKPOINT",)
+MODEL_POLICIES = ("pixel:CHECKPOINT", "openai:MODEL@BASE_URL", "module:callable")
 
 
 def check_policy_spec(spec: str) -> str:
@@ -28,6 +32,12 @@ def check_policy_spec(spec: str) -> str:
     if kind == "pixel" and sep and rest:
         if not (Path(rest) / "config.json").is_file():
             raise CuaBenchError(f"--policy {spec}: {rest} is not a pixel policy checkpoint")
+        return spec
+    if kind == "openai" and sep:
+        parse_spec(spec)  # a malformed spec is named before any worker starts
+        return spec
+    if sep and SPEC.match(spec):
+        load_callable(spec)  # a missing module or attribute is named now, not per worker
         return spec
     known = ", ".join((*POLICIES, *MODEL_POLICIES))
     raise CuaBenchError(f"--policy {spec!r}: unknown policy; choose from {known}")
@@ -47,15 +57,21 @@ def make_policy(
         from cua_bench.policies.pixel import PixelPolicy
 
         return PixelPolicy.load(name.split(":", 1)[1], max_steps=max_steps)
+    if name.startswith("openai:"):
+        return OpenAIPolicy(name)
+    if SPEC.match(name):
+        return CallablePolicy(name)
     known = ", ".join((*POLICIES, *MODEL_POLICIES))
     raise ValueError(f"unknown policy {name!r}; choose from {known}")
 
 
 __all__ = [
+    "CallablePolicy",
     "MODEL_POLICIES",
     "POLICIES",
     "check_policy_spec",
     "NearMissPolicy",
+    "OpenAIPolicy",
     "OraclePolicy",
     "Policy",
     "PolicyOutput",
