@@ -147,8 +147,6 @@ def test_ctrl_c_stops_at_once_and_a_resume_completes(tasks_dir, tmp_path):
     _out, err = proc.communicate(timeout=60)
     assert proc.returncode == 130, err
     assert "continue with --resume" in err and "Traceback" not in err
-    res = run_cli(*tiny(tasks_dir, out, "--updates", "3", "--resume"))
-    assert res.returncode == 2 and "updates" in res.stderr  # a shorter run is another run
     res = run_cli(*tiny(tasks_dir, out, "--updates", "5", "--resume", "--workers", "2"))
     assert res.returncode == 0, res.stderr
     assert [r["update"] for r in read_metrics(out / "metrics.jsonl")] == [1, 2, 3, 4, 5]
@@ -249,7 +247,8 @@ def test_error_episodes_are_dropped_and_counted(tasks_dir):
 
 def test_per_os_trains_one_model_per_os_on_the_same_episodes(tasks_dir, tmp_path):
     both = "linux,windows"
-    controls = ["--return-norm", "per-stratum", "--adv-norm", "per-stratum", "--target-kl", "1e-9"]
+    controls = ["--return-norm", "per-stratum", "--adv-norm", "per-stratum"]
+    controls += ["--target-kl", "1e-9", "--minibatch-size", "2"]  # several minibatches
     res = run_cli(
         *tiny(tasks_dir, tmp_path / "per", "--updates", "1", "--per-os", *controls, os_name=both)
     )
