@@ -195,6 +195,7 @@ def ok(completed: int, reason: str = "seen") -> Reply:
 def server(monkeypatch) -> Iterator[Server]:
     monkeypatch.setenv("OPENAI_API_KEY", KEY)
     srv = Server()
+    srv.script = lambda n, seen: ok(1)  # a judge's answer unless a test scripts another
     yield srv
     srv.close()
 

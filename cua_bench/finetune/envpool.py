@@ -33,7 +33,7 @@ from cua_bench.envs.registry import make_env
 from cua_bench.policies.pixel import downscale
 from cua_bench.rollout.episode import png_bytes
 from cua_bench.rollout.judgeability import success_visible_of
-from cua_bench.rollout.supervisor import WorkerFailed
+from cua_bench.rollout.supervisor import WorkerFailed, exit_text
 from cua_bench.schema import Action, Task, utc_now
 
 
@@ -262,7 +262,7 @@ class ProcessPool:
                     return payload
             if proc.sentinel in ready or not proc.is_alive():
                 proc.join(1)
-                raise self._fail(w, f"{_exit_text(proc.exitcode)} {doing}")
+                raise self._fail(w, f"{exit_text(proc.exitcode)} {doing}")
 
     def run(self, commands: dict[int, tuple[Any, ...]]) -> dict[int, Reply]:
         parts: dict[int, dict[int, tuple[Any, ...]]] = {}
@@ -272,7 +272,7 @@ class ProcessPool:
             try:
                 self.conns[w].send(part)
             except (BrokenPipeError, OSError):
-                raise self._fail(w, f"{_exit_text(self.procs[w].exitcode)} (pipe closed)") from None
+                raise self._fail(w, f"{exit_text(self.procs[w].exitcode)} (pipe closed)") from None
         out: dict[int, Reply] = {}
         for w, part in parts.items():
             out.update(self._receive(w, f"stepping slots {sorted(part)}"))
@@ -300,17 +300,6 @@ class _Closed:
 
     def close(self) -> None:
         pass
-
-
-def _exit_text(code: int | None) -> str:
-    if code is None:
-        return "is not answering"
-    if code < 0:
-        try:
-            return f"was killed by {signal.Signals(-code).name}"
-        except ValueError:
-            return f"was killed by signal {-code}"
-    return f"exited with code {code}"
 
 
 def make_pool(spec: SlotSpec, slots: int, workers: int, *, timeout: float = 600.0) -> Any:

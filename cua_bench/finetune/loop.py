@@ -24,8 +24,6 @@ from __future__ import annotations
 import copy
 import dataclasses
 import json
-import signal
-import threading
 import time
 from collections import deque
 from collections.abc import Callable
@@ -56,6 +54,7 @@ from cua_bench.policies.pixel import (
     token_ids,
 )
 from cua_bench.ppo import explained_variance, gae, normalize, ppo_loss, terminal_rewards
+from cua_bench.rollout.supervisor import sigterm_interrupts
 from cua_bench.schema import Episode, Step
 
 
@@ -282,7 +281,7 @@ def train(
                         (models[groups[0]].config.width, models[groups[0]].config.height),
                         keep_frames=keep)  # fmt: skip
         pool = make_pool(spec, cfg.num_envs, cfg.workers, timeout=cfg.worker_timeout)
-        restore = _sigterm_interrupts()
+        restore = sigterm_interrupts()  # SIGTERM stops the run like Ctrl-C
         rows: list[dict[str, Any]] = []
         number = start
         try:
@@ -543,18 +542,6 @@ def training_inputs(c: PixelConfig, eps: list[Collected]) -> tuple[torch.Tensor,
     budget = torch.tensor([b for ep in eps for b in ep.budget])
     picks = {h: torch.tensor([p[h] for ep in eps for p in ep.picks]) for h in HEADS}
     return screens, tokens, budget, picks
-
-
-def _sigterm_interrupts() -> Callable[[], None]:
-    """SIGTERM stops the run like Ctrl-C."""
-    if threading.current_thread() is not threading.main_thread():
-        return lambda: None
-
-    def handler(_signum: int, _frame: Any) -> None:
-        raise KeyboardInterrupt
-
-    old = signal.signal(signal.SIGTERM, handler)
-    return lambda: signal.signal(signal.SIGTERM, old)
 
 
 __all__ = [

@@ -99,7 +99,8 @@ def _close_quietly(worker: EpisodeWorker | None) -> None:
         worker.close()
 
 
-def _exit_text(code: int | None) -> str:
+def exit_text(code: int | None) -> str:
+    """How a process ended, for a message: 'was killed by SIGKILL', 'exited with code 3'."""
     if code is None:
         return "is still running"
     if code < 0:
@@ -182,7 +183,7 @@ def run_processes(
     """Run ``items`` on ``workers`` supervised processes (see the module docstring)."""
     queue = deque(items)
     pool = _Pool(config, workers)
-    restore = _sigterm_interrupts()
+    restore = sigterm_interrupts()
     try:
         _supervise(pool, queue, on_done, heartbeat_timeout)
     except KeyboardInterrupt:
@@ -196,7 +197,7 @@ def run_processes(
     pool.stop()
 
 
-def _sigterm_interrupts() -> Callable[[], None]:
+def sigterm_interrupts() -> Callable[[], None]:
     """SIGTERM to the parent stops the run like Ctrl-C (the parent only waits)."""
     if threading.current_thread() is not threading.main_thread():
         return lambda: None
@@ -259,7 +260,7 @@ def _supervise(
             proc.join(5)
             exited[i] = True
             if not (proc.exitcode == 0 and pool.finished[i] and pool.current[i] is None):
-                raise WorkerFailed(pool.describe(i, _exit_text(proc.exitcode)))
+                raise WorkerFailed(pool.describe(i, exit_text(proc.exitcode)))
         now = time.time()
         for i in live:
             # busy (an item handed out) or told to finish: either way it must show progress
