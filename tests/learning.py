@@ -2,7 +2,7 @@
 ``benchmarks/bench_pixel_learning.py``: the sim's ``calculator/switch_mode`` and
 ``reminders/complete_reminder`` rl_train tasks (distractors on), an imperfect start
 cloned from a few oracle episodes, and the paper's macOS judge rates typed in as a
-calibration (Table 1: e+ 0.174, e- 0.125)."""
+calibration for every look (Table 1: e+ 0.174, e- 0.125)."""
 
 from __future__ import annotations
 
@@ -10,7 +10,8 @@ from pathlib import Path
 from typing import Any
 
 TEMPLATES = ["calculator/switch_mode", "reminders/complete_reminder"]
-MACOS_CONFUSION = "macos=0.5024,0.1060,0.0488,0.3429"
+MACOS_CONFUSION = "all=0.5024,0.1060,0.0488,0.3429"
+"""The paper's macOS matrix (Table 1), as the one stratum every episode falls in."""
 MACOS_RATES = ("e_plus=0.174", "e_minus=0.125")
 SCREEN = {"width": 640, "height": 400}
 
