@@ -81,6 +81,14 @@ def test_cli_end_to_end_and_its_refusals(demos, tmp_path):
     )
     again = run_cli("pretrain", "--logs", str(demos), "--out", str(out), "--epochs", "1")
     assert again.returncode == 2 and "already exists" in again.stderr
+    coarse = tmp_path / "coarse"
+    res = run_cli("pretrain", "--logs", str(demos), "--out", str(coarse), "--epochs", "1",
+                  "--grid", "32x20")  # fmt: skip
+    assert res.returncode == 0, res.stderr
+    config = load_checkpoint(coarse)[0].config
+    assert (config.grid_x, config.grid_y) == (32, 20)
+    bad = run_cli("pretrain", "--logs", str(demos), "--out", str(tmp_path / "y"), "--grid", "32")
+    assert bad.returncode == 2 and "COLUMNSxROWS" in bad.stderr
     only_calibration = tmp_path / "calib-logs"
     task = LogReader(demos).episodes()[0].task.model_copy(update={"split": "calibration"})
     with LogWriter(only_calibration) as w:

@@ -22,9 +22,22 @@ import click
 @click.option("--batch-size", type=click.IntRange(1), default=16, show_default=True)
 @click.option("--lr", type=click.FloatRange(min=0, min_open=True), default=1e-3, show_default=True)
 @click.option("--seed", type=int, default=0, show_default=True)
+@click.option(
+    "--grid",
+    default="64x40",
+    show_default=True,
+    help="Click grid of the new policy, COLUMNSxROWS (a click lands on a cell's centre).",
+)
 @click.option("--overwrite", is_flag=True, help="Replace an existing --out.")
 def pretrain(
-    logs: Path, out: Path, epochs: int, batch_size: int, lr: float, seed: int, overwrite: bool
+    logs: Path,
+    out: Path,
+    epochs: int,
+    batch_size: int,
+    lr: float,
+    seed: int,
+    grid: str,
+    overwrite: bool,
 ) -> None:
     """Train a new pixel policy to imitate the successful rl_train episodes of LOGS.
 
@@ -45,13 +58,19 @@ def pretrain(
     from cua_bench.pretrain import pretrain as run
 
     warnings.simplefilter("ignore", UnverifiedLogWarning)
+    from cua_bench.policies.pixel import PixelConfig
+
+    cols, sep, rows = grid.lower().partition("x")
+    if not (sep and cols.isdigit() and rows.isdigit() and int(cols) >= 2 and int(rows) >= 2):
+        raise CuaBenchError(f"--grid {grid!r}: expected COLUMNSxROWS, e.g. 32x20")
+    config = PixelConfig(grid_x=int(cols), grid_y=int(rows))
     if not logs.is_dir():
         raise CuaBenchError(f"--logs {logs}: no such log directory")
     with Progress(transient=True) as bar:
         task = bar.add_task("pretrain", total=epochs)
         result = run(
             logs, out, epochs=epochs, batch_size=batch_size, lr=lr, seed=seed,
-            overwrite=overwrite, progress=lambda _loss: bar.advance(task),
+            config=config, overwrite=overwrite, progress=lambda _loss: bar.advance(task),
         )  # fmt: skip
     d = result.demonstrations
     refused = ", ".join(f"{k} {v}" for k, v in d.refused_by_split.items()) or "none"
