@@ -294,3 +294,45 @@ def test_the_task_stream_is_seeded_and_start_states_can_be_fixed(tasks_dir):
     assert all(len(s) == 1 for s in seeds.values()) and len(seeds) == 2
     with pytest.raises(Exception, match="no task of 'calculator/nope'"):
         select_tasks(FinetuneConfig(tasks=str(tasks_dir), templates=["calculator/nope"], out="x"))
+
+
+def test_hostile_inputs_are_one_line_naming_the_file(tasks_dir, tmp_path):
+    bad = tmp_path / "calibration.json"
+    bad.write_text('{"format": "cua-bench/calibration", "strata": ')
+    res = run_cli(*tiny(tasks_dir, tmp_path / "a", "--updates", "1", "--reward", "corrected",
+                        "--calibration", str(bad)))  # fmt: skip
+    assert res.returncode == 2 and str(bad) in res.stderr and "Traceback" not in res.stderr
+    out = tmp_path / "run"
+    assert run_cli(*tiny(tasks_dir, out, "--updates", "1")).returncode == 0
+    state = out / "checkpoints" / "u000001" / "trainer.safetensors"
+    state.write_bytes(state.read_bytes()[:100])  # truncated by a crash or a hostile edit
+    res = run_cli(*tiny(tasks_dir, out, "--updates", "1", "--resume"))
+    assert res.returncode == 2 and "unreadable training checkpoint" in res.stderr
+    assert "u000001" in res.stderr and "Traceback" not in res.stderr
+
+
+def test_a_full_disk_stops_the_run_with_one_line_and_resume_completes(tasks_dir, tmp_path):
+    import subprocess
+
+    disk = tmp_path / "disk"
+    disk.mkdir()
+    mounted = subprocess.run(["mount", "-t", "tmpfs", "-o", "size=2m", "tmpfs", str(disk)],
+                             capture_output=True)  # fmt: skip
+    if mounted.returncode != 0:
+        pytest.skip(f"cannot mount a tmpfs here: {mounted.stderr.decode().strip()}")
+    try:
+        out = disk / "run"  # the logs fit, a checkpoint (about 30 MB) does not
+        res = run_cli(*tiny(tasks_dir, out, "--updates", "2"))
+        assert res.returncode == 2, res.stderr
+        line = [x for x in res.stderr.splitlines() if x.startswith("error:")][-1]
+        assert "No space left on device" in line and "free some space" in line
+        assert "Traceback" not in res.stderr
+        assert not any((out / "checkpoints").glob("u*"))  # no half-written checkpoint
+        subprocess.run(["mount", "-o", "remount,size=256m", str(disk)], check=True)
+        res = run_cli(*tiny(tasks_dir, out, "--updates", "2", "--resume"))
+        assert res.returncode == 0, res.stderr
+        assert [r["update"] for r in read_metrics(out / "metrics.jsonl")] == [1, 2]
+        ids = LogReader(out / "logs").episode_ids()
+        assert len(ids) == len(set(ids)) == 8
+    finally:
+        subprocess.run(["umount", "-l", str(disk)], check=False)

@@ -46,7 +46,6 @@ def _option(f: dataclasses.Field) -> Callable[[Any], Any]:
         )
     else:
         kind = str
-    extra.pop("min", None), extra.pop("max", None)
     required = extra.pop("required", False)
     return click.option(
         name,

@@ -172,8 +172,9 @@ def collect(
             )
             with torch.no_grad():
                 logits, values = model(*inputs)
-                picked = sample({k: v.cpu() for k, v in logits.items()}, generator)
-                logp = log_prob(c, {k: v.cpu() for k, v in logits.items()}, picked)
+                logits = {k: v.cpu() for k, v in logits.items()}
+                picked = sample(logits, generator)
+                logp = log_prob(c, logits, picked)
             for row, s in enumerate(slots):
                 ep = live[s]
                 index = {h: int(picked[h][row]) for h in HEADS}

@@ -20,11 +20,16 @@ from pathlib import Path
 from typing import Any
 
 import torch
-from safetensors.torch import load_file, save_file
+from safetensors.torch import load_file
 
 from cua_bench.errors import CuaBenchError
 from cua_bench.io import atomic_directory
-from cua_bench.policies.pixel import PixelActorCritic, load_checkpoint, save_checkpoint
+from cua_bench.policies.pixel import (
+    PixelActorCritic,
+    load_checkpoint,
+    save_checkpoint,
+    write_safetensors,
+)
 
 STATE_FORMAT = "cua-bench/finetune-state"
 CHECKPOINTS = "checkpoints"
@@ -93,7 +98,7 @@ def save_state(
     with atomic_directory(path, overwrite=True) as tmp:
         for group, model in models.items():
             save_checkpoint(tmp / policy_dir_name(group), model, {**meta, "update": update})
-        save_file(tensors, str(tmp / TRAINER_TENSORS))
+        write_safetensors(tensors, tmp / TRAINER_TENSORS)
         (tmp / TRAINER_JSON).write_text(json.dumps(body, indent=2, sort_keys=True) + "\n")
     if keep:
         older = sorted(

@@ -27,6 +27,7 @@ from cua_bench.policies.pixel.policy import (
     load_checkpoint,
     save_checkpoint,
     token_ids,
+    write_safetensors,
 )
 
 __all__ = [
@@ -50,5 +51,6 @@ __all__ = [
     "save_checkpoint",
     "screen_tensor",
     "token_ids",
+    "write_safetensors",
     "to_action",
 ]

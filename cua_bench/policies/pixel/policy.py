@@ -4,6 +4,7 @@ checkpoints (``config.json`` + ``model.safetensors``: never a pickle)."""
 from __future__ import annotations
 
 import json
+import os
 from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
@@ -57,6 +58,21 @@ def instruction_of(model: PixelActorCritic | PixelConfig, text: str) -> EncodedI
     return encode_instruction(text, buckets=c.buckets, max_tokens=c.max_tokens)
 
 
+def write_safetensors(tensors: dict[str, torch.Tensor], path: Path) -> None:
+    """``save_file``, with its I/O failures (a full disk) raised as the OSError they are,
+    naming the file, instead of safetensors' own error type."""
+    import re
+
+    try:
+        save_file(tensors, str(path))
+    except Exception as err:  # safetensors' SafetensorError carries the OS error's text
+        found = re.search(r"os error (\d+)", str(err))
+        if not found:
+            raise
+        code = int(found.group(1))
+        raise OSError(code, os.strerror(code) if code else str(err), str(path)) from None
+
+
 def save_checkpoint(
     out: str | Path,
     model: PixelActorCritic,
@@ -70,7 +86,7 @@ def save_checkpoint(
     tensors.update({f"extra.{k}": v.detach().contiguous() for k, v in (extra or {}).items()})
     doc = {"format": CHECKPOINT_FORMAT, "config": model.config.to_json(), "meta": meta or {}}
     with atomic_directory(out, overwrite=overwrite) as tmp:
-        save_file(tensors, str(tmp / WEIGHTS))
+        write_safetensors(tensors, tmp / WEIGHTS)
         (tmp / CONFIG).write_text(json.dumps(doc, indent=2, sort_keys=True) + "\n")
 
 
