@@ -158,3 +158,23 @@ def test_launchers_open_apps_in_each_look(sample_tasks):
         assert (
             desk.focused_window is not None and desk.focused_window.app.app_id == "text_editor"
         ), os_name
+
+
+def test_a_window_too_small_for_its_layout_renders(catalog):
+    """At 640x400 a background file manager can be squeezed until its list has a
+    negative height (Windows calculator task, seed 16): that widget draws nothing
+    instead of Pillow raising 'y1 must be greater than or equal to y0' from reset."""
+    from cua_bench.tasks import generate_tasks
+
+    task = next(
+        t
+        for t in generate_tasks(catalog, apps=["calculator"])
+        if t.task_id == "windows.calculator.decimal_to_base.31fa49420d"
+    )
+    env = SimDesktopEnv(width=640, height=400)
+    obs, _ = env.reset(seed=16, options={"task": task})
+    squeezed = [
+        w for win in env.desktop.windows for w in win.root.walk() if w.rect.w < 0 or w.rect.h < 0
+    ]
+    assert squeezed, "the regression state has no squeezed widget any more"
+    assert obs["screenshot"].shape == (400, 640, 3)
