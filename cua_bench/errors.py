@@ -52,3 +52,10 @@ class SchemaError(CuaBenchError):
         self.record = record
         where = [p for p in (self.file, f"record {record}" if record else None) if p]
         super().__init__(": ".join([", ".join(where), problem]) if where else problem)
+
+
+def first_line(err: BaseException) -> str:
+    """The first line of an error's message (its type when it has none): what a
+    one-line report shows of a library error that carries a whole traceback."""
+    text = str(err).strip().splitlines()
+    return text[0] if text else type(err).__name__

@@ -23,7 +23,7 @@ import numpy as np
 import torch
 from PIL import Image
 
-from cua_bench.errors import CuaBenchError
+from cua_bench.errors import CuaBenchError, first_line
 from cua_bench.policies.pixel import (
     HEADS,
     PixelActorCritic,
@@ -98,7 +98,7 @@ def load_demonstrations(logs: Path, config: PixelConfig) -> Demonstrations:
             rgb = _rgb(png)
             step_action = Action(**action)
         except (OSError, ValueError, TypeError) as err:  # PIL's and pydantic's errors
-            first = str(err).strip().splitlines()[0] if str(err).strip() else type(err).__name__
+            first = first_line(err)
             raise CuaBenchError(
                 f"--logs {logs}: episode {eid}, step {index}: unreadable step ({first})"
             ) from None

@@ -16,6 +16,7 @@ _EXPORTS = {
     "LocalPool": "envpool",
     "ProcessPool": "envpool",
     "SlotSpec": "envpool",
+    "RayPool": "raypool",
     "make_pool": "envpool",
     "TrainInterrupted": "loop",
     "TrainResult": "loop",

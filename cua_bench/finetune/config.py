@@ -52,6 +52,11 @@ class FinetuneConfig:
     num_envs: int = opt(16, "Environments stepped together (one batched forward each step).", min=1)
     workers: int = opt(0, "Environment worker processes (0: step them in this process).", min=0)
     worker_timeout: float = opt(600.0, "Seconds a worker may take to answer one step.", min=1)
+    ray: str = opt(
+        "",
+        "Step the environments on --workers Ray actors instead of processes: a cluster "
+        "address, auto, or local to start Ray here (needs cua-bench[ray]).",
+    )
     # ---------------------------------------------------------------- policy
     policy: str = opt(
         "pixel",
@@ -111,7 +116,7 @@ class FinetuneConfig:
     def training_fields(self) -> dict[str, Any]:
         """The fields that decide what is learned (not where it goes, not how fast the
         environments step): the part of the config a resume must match."""
-        skip = {"out", "workers", "worker_timeout", "device", "keep_checkpoints"}
+        skip = {"out", "workers", "worker_timeout", "ray", "device", "keep_checkpoints"}
         return {k: v for k, v in asdict(self).items() if k not in skip}
 
 

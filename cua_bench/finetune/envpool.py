@@ -302,8 +302,16 @@ class _Closed:
         pass
 
 
-def make_pool(spec: SlotSpec, slots: int, workers: int, *, timeout: float = 600.0) -> Any:
-    """A :class:`LocalPool` (``workers`` 0) or a :class:`ProcessPool`."""
+def make_pool(
+    spec: SlotSpec, slots: int, workers: int, *, timeout: float = 600.0, ray: str = ""
+) -> Any:
+    """A :class:`LocalPool` (``workers`` 0), a :class:`ProcessPool`, or with ``ray`` (an
+    address, ``auto`` or ``local``) a :class:`~cua_bench.finetune.raypool.RayPool` of
+    ``workers`` actors (at least one)."""
+    if ray:
+        from cua_bench.finetune.raypool import RayPool
+
+        return RayPool(spec, slots, max(1, min(workers, slots)), ray, timeout=timeout)
     if workers <= 0:
         return LocalPool(spec, slots)
     return ProcessPool(spec, slots, min(workers, slots), timeout=timeout)

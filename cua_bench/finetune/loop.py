@@ -275,17 +275,21 @@ def train(
         rewarder = dataclasses.replace(rewarder, run_id=run.run_id)
         if on_start is not None:
             on_start({**counts, "run_id": run.run_id, "start_update": start, "groups": groups})
-        metrics_log = MetricsLog(run.out, start)
         judge_frames = getattr(judge, "frames", 1) if judge.needs_frames else 0
         keep = -1 if cfg.log_screenshots == "all" else max(0, judge_frames - 1)
         spec = SlotSpec(cfg.env, {"width": cfg.width, "height": cfg.height},
                         (models[groups[0]].config.width, models[groups[0]].config.height),
                         keep_frames=keep)  # fmt: skip
-        pool = make_pool(spec, cfg.num_envs, cfg.workers, timeout=cfg.worker_timeout)
         restore = sigterm_interrupts()  # SIGTERM stops the run like Ctrl-C
         rows: list[dict[str, Any]] = []
         number = start
+        pool = metrics_log = None
         try:
+            # inside the try: a Ctrl-C while the workers start is an interrupted run too
+            metrics_log = MetricsLog(run.out, start)
+            pool = make_pool(
+                spec, cfg.num_envs, cfg.workers, timeout=cfg.worker_timeout, ray=cfg.ray
+            )
             # Updates are numbered from 1; checkpoint u<N> holds the weights after N.
             for number in range(start + 1, cfg.updates + 1):
                 row = one_update(
@@ -307,9 +311,9 @@ def train(
         except KeyboardInterrupt:
             ckpt = latest_checkpoint(run.out)
             where = ckpt.name if ckpt else "none yet"
+            when = f"during update {number}" if number > start else f"before update {start + 1}"
             raise TrainInterrupted(
-                f"interrupted during update {number}; last checkpoint: {where}; "
-                "continue with --resume"
+                f"interrupted {when}; last checkpoint: {where}; continue with --resume"
             ) from None
         except OSError as err:
             full = "No space left" in str(err) or "quota" in str(err)
@@ -319,8 +323,10 @@ def train(
             raise CuaBenchError(f"{err}; {hint}") from None
         finally:
             restore()
-            pool.close()
-            metrics_log.close()
+            if pool is not None:
+                pool.close()
+            if metrics_log is not None:
+                metrics_log.close()
             run.close_writer()
     return TrainResult(run.run_id, cfg.updates, latest_checkpoint(run.out), rows)
 

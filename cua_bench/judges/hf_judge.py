@@ -39,7 +39,7 @@ import io
 from pathlib import Path
 from typing import Any
 
-from cua_bench.errors import CuaBenchError
+from cua_bench.errors import CuaBenchError, first_line
 from cua_bench.judges.answer_probe import (
     ANSWER_PREFIX,
     AnswerProbe,
@@ -240,7 +240,7 @@ class HFJudge(BaseJudge):
         except ImportError as err:  # e.g. a processor that needs torchvision
             raise CuaBenchError(f"{what}: {err}".replace("\n", " ").strip()) from None
         except (OSError, ValueError, KeyError, TypeError) as err:
-            raise CuaBenchError(f"{what}: {_first_line(err)}") from None
+            raise CuaBenchError(f"{what}: {first_line(err)}") from None
         if not hasattr(processor, "tokenizer") or not hasattr(processor, "image_processor"):
             raise CuaBenchError(
                 f"{what}: its processor ({type(processor).__name__}) takes no images"
@@ -257,11 +257,11 @@ class HFJudge(BaseJudge):
                 self.model_id, dtype=getattr(torch, self.dtype), **kwargs
             )
         except (OSError, ValueError, KeyError, TypeError) as err:
-            raise CuaBenchError(f"{what}: {_first_line(err)}") from None
+            raise CuaBenchError(f"{what}: {first_line(err)}") from None
         try:
             model = model.to(self.device).eval()
         except (RuntimeError, AssertionError) as err:  # no such device, CUDA not built
-            raise CuaBenchError(f"judge hf: device {self.device}: {_first_line(err)}") from None
+            raise CuaBenchError(f"judge hf: device {self.device}: {first_line(err)}") from None
         return processor, model
 
     def __repr__(self) -> str:
@@ -360,9 +360,4 @@ def _image(frame: bytes) -> Any:
         with Image.open(io.BytesIO(frame)) as img:
             return img.convert("RGB")
     except (UnidentifiedImageError, OSError, ValueError, Image.DecompressionBombError) as err:
-        raise UnreadableFrame(_first_line(err)) from None
-
-
-def _first_line(err: BaseException) -> str:
-    text = str(err).strip().splitlines()
-    return text[0] if text else type(err).__name__
+        raise UnreadableFrame(first_line(err)) from None

@@ -6,17 +6,13 @@ import contextlib
 from collections.abc import Callable, Iterator
 from typing import Any
 
-from cua_bench.errors import CuaBenchError
+from cua_bench.errors import CuaBenchError, first_line
 from cua_bench.rollout.supervisor import RolloutInterrupted, WorkerFailed
 from cua_bench.rollout.worker import EpisodeSummary, RayEpisodeWorker, RolloutConfig, WorkItem
 
 
-def _first_line(err: BaseException) -> str:
-    text = str(err).strip()
-    return text.splitlines()[0] if text else type(err).__name__
-
-
-def _ray() -> Any:
+def import_ray() -> Any:
+    """The ray module, or a clear error naming the extra that installs it."""
     try:
         import ray
     except ImportError:
@@ -24,31 +20,38 @@ def _ray() -> Any:
     return ray
 
 
+def connect_ray(address: str, workers: int) -> bool:
+    """Connect to Ray (a cluster address, ``auto``, or ``local`` to start one here with
+    ``workers`` CPUs); True when this call started the connection (the caller shuts it
+    down), False when one was already open."""
+    ray = import_ray()
+    if ray.is_initialized():
+        return False
+    try:
+        ray.init(
+            address=None if address == "local" else address,
+            num_cpus=workers if address == "local" else None,
+            include_dashboard=False,
+            log_to_driver=False,
+            ignore_reinit_error=True,
+        )
+    except (ConnectionError, RuntimeError, ValueError) as err:
+        raise CuaBenchError(
+            f"--ray {address}: cannot connect to a Ray cluster ({first_line(err)}); "
+            "start one with `ray start --head`, or use --ray local"
+        ) from None
+    return True
+
+
 @contextlib.contextmanager
 def ray_session(address: str, workers: int) -> Iterator[None]:
-    """Connect to Ray (a cluster address, ``auto``, or ``local`` to start one here)
-    before anything is written; shut down what this process started."""
-    ray = _ray()
-    started_here = not ray.is_initialized()
-    if started_here:
-        try:
-            ray.init(
-                address=None if address == "local" else address,
-                num_cpus=workers if address == "local" else None,
-                include_dashboard=False,
-                log_to_driver=False,
-                ignore_reinit_error=True,
-            )
-        except (ConnectionError, RuntimeError, ValueError) as err:
-            raise CuaBenchError(
-                f"--ray {address}: cannot connect to a Ray cluster ({_first_line(err)}); "
-                "start one with `ray start --head`, or use --ray local"
-            ) from None
+    """:func:`connect_ray` before anything is written; shut down what it started."""
+    started_here = connect_ray(address, workers)
     try:
         yield
     finally:
         if started_here:
-            ray.shutdown()
+            import_ray().shutdown()
 
 
 def run_ray(
@@ -58,7 +61,7 @@ def run_ray(
     on_done: Callable[[EpisodeSummary], None],
 ) -> None:
     """Run ``items`` on ``workers`` Ray actors (inside :func:`ray_session`)."""
-    ray = _ray()
+    ray = import_ray()
     from ray.util import ActorPool
 
     actor_cls = ray.remote(num_cpus=1)(RayEpisodeWorker)
@@ -69,7 +72,7 @@ def run_ray(
     except KeyboardInterrupt:
         raise RolloutInterrupted("interrupted") from None
     except ray.exceptions.RayError as err:
-        raise WorkerFailed(f"a Ray worker failed: {_first_line(err)}") from None
+        raise WorkerFailed(f"a Ray worker failed: {first_line(err)}") from None
     finally:
         # dead actors' partial shards are finished by the next resume
         with contextlib.suppress(Exception):
