@@ -99,3 +99,12 @@ def kill_all(pid: int) -> None:
     for p in [pid, *children(pid)]:
         with contextlib.suppress(OSError):
             os.kill(p, 9)
+
+
+def wait_for(proc: subprocess.Popen[str], path: Path, timeout: float = 120) -> None:
+    """Until ``path`` exists, failing the test if ``proc`` exits first or time runs out."""
+    deadline = time.monotonic() + timeout
+    while not path.exists():
+        assert proc.poll() is None, proc.stderr.read() if proc.stderr else proc.returncode
+        assert time.monotonic() < deadline, f"{path} did not appear in {timeout:.0f} s"
+        time.sleep(0.05)

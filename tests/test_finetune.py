@@ -8,7 +8,6 @@ from __future__ import annotations
 import json
 import os
 import signal
-import time
 from pathlib import Path
 
 import pytest
@@ -109,11 +108,7 @@ def test_four_updates_equal_two_killed_and_resumed(tasks_dir, tmp_path):
 
     killed = tmp_path / "killed"
     proc = rp.start(*tiny(tasks_dir, killed, "--updates", "4"))
-    deadline = time.monotonic() + 120
-    while not (killed / "checkpoints" / "u000002" / "trainer.json").exists():
-        assert proc.poll() is None, proc.stderr.read()
-        assert time.monotonic() < deadline
-        time.sleep(0.05)
+    rp.wait_for(proc, killed / "checkpoints" / "u000002" / "trainer.json")
     os.killpg(proc.pid, signal.SIGKILL)
     proc.wait()
     res = run_cli(*tiny(tasks_dir, killed, "--updates", "4", "--resume"))
@@ -138,11 +133,7 @@ def test_four_updates_equal_two_killed_and_resumed(tasks_dir, tmp_path):
 def test_ctrl_c_stops_at_once_and_a_resume_completes(tasks_dir, tmp_path):
     out = tmp_path / "run"
     proc = rp.start(*tiny(tasks_dir, out, "--updates", "5"))
-    deadline = time.monotonic() + 120
-    while not (out / "checkpoints" / "u000001").exists():
-        assert proc.poll() is None, proc.stderr.read()
-        assert time.monotonic() < deadline
-        time.sleep(0.05)
+    rp.wait_for(proc, out / "checkpoints" / "u000001")
     os.killpg(proc.pid, signal.SIGINT)
     _out, err = proc.communicate(timeout=60)
     assert proc.returncode == 130, err
@@ -157,9 +148,7 @@ def test_a_killed_environment_worker_stops_the_run_naming_it(tasks_dir, tmp_path
     proc = rp.start(*tiny(tasks_dir, out, "--updates", "50", "--workers", "2"))
     workers = rp.worker_pids(proc.pid, 2)
     assert len(workers) == 2
-    while not (out / "metrics.jsonl").exists():
-        assert proc.poll() is None, proc.stderr.read()
-        time.sleep(0.05)
+    rp.wait_for(proc, out / "metrics.jsonl")
     os.kill(workers[1], signal.SIGKILL)
     _out, err = proc.communicate(timeout=60)
     assert proc.returncode == 2, err

@@ -72,11 +72,7 @@ def session_processes(sid: int) -> list[int]:
 def test_ctrl_c_stops_a_ray_run_and_leaves_no_process(tasks_dir, tmp_path):  # noqa: F811
     out = tmp_path / "run"
     proc = rp.start(*tiny(tasks_dir, out, "--updates", "50", "--ray", "local", "--workers", "2"))
-    deadline = time.monotonic() + 120
-    while not (out / "metrics.jsonl").exists():
-        assert proc.poll() is None, proc.stderr.read()
-        assert time.monotonic() < deadline
-        time.sleep(0.05)
+    rp.wait_for(proc, out / "metrics.jsonl")
     os.killpg(proc.pid, signal.SIGINT)
     _out, err = proc.communicate(timeout=60)
     assert proc.returncode == 130, err
