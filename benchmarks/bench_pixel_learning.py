@@ -40,6 +40,7 @@ def main() -> None:
     ap.add_argument("--tasks-per-template", type=int, default=0)
     ap.add_argument("--demos-per-task", type=int, default=15)
     ap.add_argument("--pretrain-epochs", type=int, default=10)
+    ap.add_argument("--lr", type=float, default=5e-4)
     ap.add_argument("--target", type=float, default=0.9)
     ap.add_argument("--seed", type=int, default=0)
     args = ap.parse_args()
@@ -69,17 +70,18 @@ def main() -> None:
                 "calibration": str(calibration),
             },
         }
-        curves, seconds = {}, {}
+        curves, seconds, last = {}, {}, {}
         for name, kw in runs.items():
             cfg = learning.config(
                 tasks, start, root / name.replace(" ", "_").replace(",", ""), os=oses,
                 updates=args.updates, seeds_per_task=args.seeds_per_task,
-                tasks_per_template=args.tasks_per_template, seed=args.seed, **kw,
+                tasks_per_template=args.tasks_per_template, seed=args.seed, lr=args.lr, **kw,
             )  # fmt: skip
             t1 = time.perf_counter()
             result = train(cfg)
             seconds[name] = time.perf_counter() - t1
             curves[name] = [row["true_success"] for row in result.metrics]
+            last[name] = per_template(Path(cfg.out) / "logs", args.updates - 9)
             console.print(f"{name}: {seconds[name]:.1f} s")
     table = Table(title=f"true success per update ({args.os}; seeds/task {args.seeds_per_task})")
     table.add_column("update", justify="right")
@@ -89,6 +91,9 @@ def main() -> None:
         if i < 3 or (i + 1) % 5 == 0 or i == args.updates - 1:
             table.add_row(str(i + 1), *(f"{curves[n][i]:.3f}" for n in curves))
     console.print(table)
+    for name, rates in last.items():
+        text = ", ".join(f"{t} {v:.2f}" for t, v in sorted(rates.items()))
+        console.print(f"{name}: true success per template over the last 10 updates: {text}")
     for name, curve in curves.items():
         reached = next((i + 1 for i, v in enumerate(curve) if v >= args.target), None)
         best = max(curve)
@@ -97,6 +102,19 @@ def main() -> None:
             f"{sum(curve[-5:]) / len(curve[-5:]):.3f}, first update >= {args.target}: "
             f"{reached or 'never'}, {seconds[name]:.0f} s"
         )
+
+
+def per_template(logs: Path, first_update: int) -> dict[str, float]:
+    """True success per template of the episodes of updates >= ``first_update``."""
+    from cua_bench.logs import LogReader
+
+    rows = LogReader(logs).episodes_table(["episode_id", "task", "success"]).to_pylist()
+    hits: dict[str, list[bool]] = {}
+    for row in rows:
+        update = int(row["episode_id"].split("/u")[1].split("/")[0])
+        if update >= first_update:
+            hits.setdefault(row["task"]["template_id"], []).append(bool(row["success"]))
+    return {t: sum(v) / len(v) for t, v in hits.items()}
 
 
 if __name__ == "__main__":
