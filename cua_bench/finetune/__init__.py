@@ -17,7 +17,7 @@ _EXPORTS = {
     "ProcessPool": "envpool",
     "SlotSpec": "envpool",
     "RayPool": "raypool",
-    "make_pool": "envpool",
+    "make_pool": "raypool",
     "TrainInterrupted": "loop",
     "TrainResult": "loop",
     "collect": "loop",

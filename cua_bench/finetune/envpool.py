@@ -300,18 +300,3 @@ class _Closed:
 
     def close(self) -> None:
         pass
-
-
-def make_pool(
-    spec: SlotSpec, slots: int, workers: int, *, timeout: float = 600.0, ray: str = ""
-) -> Any:
-    """A :class:`LocalPool` (``workers`` 0), a :class:`ProcessPool`, or with ``ray`` (an
-    address, ``auto`` or ``local``) a :class:`~cua_bench.finetune.raypool.RayPool` of
-    ``workers`` actors (at least one)."""
-    if ray:
-        from cua_bench.finetune.raypool import RayPool
-
-        return RayPool(spec, slots, max(1, min(workers, slots)), ray, timeout=timeout)
-    if workers <= 0:
-        return LocalPool(spec, slots)
-    return ProcessPool(spec, slots, min(workers, slots), timeout=timeout)

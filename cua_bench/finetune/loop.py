@@ -36,8 +36,9 @@ import torch
 
 from cua_bench.errors import CuaBenchError
 from cua_bench.finetune.config import FinetuneConfig
-from cua_bench.finetune.envpool import Ending, SlotSpec, make_pool
+from cua_bench.finetune.envpool import Ending, SlotSpec
 from cua_bench.finetune.metrics import MetricsLog, episode_metrics
+from cua_bench.finetune.raypool import make_pool
 from cua_bench.finetune.state import latest_checkpoint, load_state, save_state
 from cua_bench.finetune.tasks import TaskStream, WorkItem, select_tasks
 from cua_bench.policies.pixel import (

@@ -1,5 +1,5 @@
 """The trainer's environment slots on Ray actors (``--ray ADDRESS``), for environments
-spread over a cluster.
+spread over a cluster, and :func:`make_pool`, which picks the trainer's pool.
 
 Same protocol as :class:`~cua_bench.finetune.envpool.ProcessPool`: slot i lives on actor
 i mod W, every actor gets its commands before the learner waits for any, and an actor
@@ -15,7 +15,7 @@ import signal
 from typing import Any
 
 from cua_bench.errors import first_line
-from cua_bench.finetune.envpool import EnvSlot, Reply, SlotSpec
+from cua_bench.finetune.envpool import EnvSlot, LocalPool, ProcessPool, Reply, SlotSpec
 from cua_bench.rollout.ray_pool import connect_ray, import_ray
 from cua_bench.rollout.supervisor import WorkerFailed
 
@@ -94,4 +94,17 @@ class RayPool:
             self.started_here = False
 
 
-__all__ = ["EnvSlotsActor", "RayPool"]
+def make_pool(
+    spec: SlotSpec, slots: int, workers: int, *, timeout: float = 600.0, ray: str = ""
+) -> Any:
+    """The trainer's pool: a :class:`~cua_bench.finetune.envpool.LocalPool` (``workers``
+    0), a :class:`~cua_bench.finetune.envpool.ProcessPool`, or with ``ray`` (an address,
+    ``auto`` or ``local``) a :class:`RayPool` of ``workers`` actors (at least one)."""
+    if ray:
+        return RayPool(spec, slots, max(1, min(workers, slots)), ray, timeout=timeout)
+    if workers <= 0:
+        return LocalPool(spec, slots)
+    return ProcessPool(spec, slots, min(workers, slots), timeout=timeout)
+
+
+__all__ = ["EnvSlotsActor", "RayPool", "make_pool"]

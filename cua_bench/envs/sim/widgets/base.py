@@ -115,8 +115,6 @@ class Widget:
     Only for subtrees that draw from their own attributes, never from ``win.ui``."""
 
     def draw(self, img: Image.Image, win: Host) -> None:
-        if self.rect.w < 0 or self.rect.h < 0:
-            return  # squeezed out by a window too small for its layout: nothing to draw
         if self.cache_key is not None:
             key = (self.cache_key, self.rect, win.theme.name)
             hit = win.draw_cache.get(self.id)

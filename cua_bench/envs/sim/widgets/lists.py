@@ -91,6 +91,8 @@ class ListView(Widget):
         return self.rows[i].key if 0 <= i < len(self.rows) else None
 
     def draw_self(self, img: Image.Image, win: Host) -> None:
+        if self.rect.w < 0 or self.rect.h < 0:
+            return  # squeezed out by a window too small for its layout: nothing to draw
         t = win.theme
         d = ImageDraw.Draw(img)
         d.rectangle(self.rect.box(), fill=t.color("field"))
