@@ -37,6 +37,12 @@ def test_a_run_on_ray_actors_equals_the_in_process_run(tasks_dir, tmp_path):  # 
     assert a.keys() == b.keys() and all(torch.equal(a[k], b[k]) for k in a)
 
 
+def test_no_ray_cluster_is_one_line_and_writes_no_run(tasks_dir, tmp_path):  # noqa: F811
+    res = run_cli(*tiny(tasks_dir, tmp_path / "run", "--updates", "1", "--ray", "auto"))
+    assert res.returncode == 2 and "cannot connect to a Ray cluster" in res.stderr
+    assert "Traceback" not in res.stderr and not (tmp_path / "run").exists()
+
+
 def test_an_actor_killed_with_sigkill_is_named(tasks_dir):  # noqa: F811
     from cua_bench.finetune.raypool import RayPool
     from cua_bench.splits import read_tasks

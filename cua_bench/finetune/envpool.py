@@ -176,6 +176,16 @@ class EnvSlot:
         raise ValueError(f"unknown slot command {op!r}")
 
 
+def by_owner(
+    owner: list[int], commands: dict[int, tuple[Any, ...]]
+) -> dict[int, dict[int, tuple[Any, ...]]]:
+    """The commands of each worker, from one command per slot (slot i on ``owner[i]``)."""
+    parts: dict[int, dict[int, tuple[Any, ...]]] = {}
+    for i, cmd in commands.items():
+        parts.setdefault(owner[i], {})[i] = cmd
+    return parts
+
+
 class LocalPool:
     """Every slot in this process (``--workers 0``)."""
 
@@ -265,9 +275,7 @@ class ProcessPool:
                 raise self._fail(w, f"{exit_text(proc.exitcode)} {doing}")
 
     def run(self, commands: dict[int, tuple[Any, ...]]) -> dict[int, Reply]:
-        parts: dict[int, dict[int, tuple[Any, ...]]] = {}
-        for i, cmd in commands.items():
-            parts.setdefault(self.owner[i], {})[i] = cmd
+        parts = by_owner(self.owner, commands)
         for w, part in parts.items():
             try:
                 self.conns[w].send(part)

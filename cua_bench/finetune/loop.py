@@ -21,6 +21,7 @@ from its last checkpoint ends with the weights of a run that was never interrupt
 
 from __future__ import annotations
 
+import contextlib
 import copy
 import dataclasses
 import json
@@ -55,6 +56,7 @@ from cua_bench.policies.pixel import (
     token_ids,
 )
 from cua_bench.ppo import explained_variance, gae, normalize, ppo_loss, terminal_rewards
+from cua_bench.rollout.ray_pool import ray_session
 from cua_bench.rollout.supervisor import sigterm_interrupts
 from cua_bench.schema import Episode, Step
 
@@ -270,7 +272,9 @@ def train(
     #    recovery of a killed run's logs, the checkpoint to start from.
     run = RunDirectory(cfg, judge_id=judge.judge_id(), rewarder=rewarder, source=source)
     start = 0
-    with run.open(resume=resume):
+    # --ray connects before anything is written, so a wrong address leaves no run behind
+    on_ray = ray_session(cfg.ray, max(1, cfg.workers)) if cfg.ray else contextlib.nullcontext()
+    with on_ray, run.open(resume=resume):
         if resume and (ckpt := latest_checkpoint(run.out)) is not None:
             start = load_state(ckpt, models, optimizers)["update"]
         rewarder = dataclasses.replace(rewarder, run_id=run.run_id)

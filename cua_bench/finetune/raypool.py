@@ -11,11 +11,19 @@ actors only step environments and return the downscaled screens.
 from __future__ import annotations
 
 import contextlib
+import os
 import signal
 from typing import Any
 
 from cua_bench.errors import first_line
-from cua_bench.finetune.envpool import EnvSlot, LocalPool, ProcessPool, Reply, SlotSpec
+from cua_bench.finetune.envpool import (
+    EnvSlot,
+    LocalPool,
+    ProcessPool,
+    Reply,
+    SlotSpec,
+    by_owner,
+)
 from cua_bench.rollout.ray_pool import connect_ray, import_ray
 from cua_bench.rollout.supervisor import WorkerFailed
 
@@ -30,8 +38,6 @@ class EnvSlotsActor:
         self.envs = {i: EnvSlot(spec) for i in slots}
 
     def pid(self) -> int:
-        import os
-
         return os.getpid()
 
     def handle(self, commands: dict[int, tuple[Any, ...]]) -> dict[int, Reply]:
@@ -74,9 +80,7 @@ class RayPool:
             raise self._fail(w, f"died {doing} ({first_line(err)})") from None
 
     def run(self, commands: dict[int, tuple[Any, ...]]) -> dict[int, Reply]:
-        parts: dict[int, dict[int, tuple[Any, ...]]] = {}
-        for i, cmd in commands.items():
-            parts.setdefault(self.owner[i], {})[i] = cmd
+        parts = by_owner(self.owner, commands)
         refs = {w: self.actors[w].handle.remote(part) for w, part in parts.items()}
         out: dict[int, Reply] = {}
         for w, ref in refs.items():
