@@ -5,17 +5,22 @@
    screenshot array, timed in CPU seconds of this process (and wall seconds beside).
    Target: at least 200 at 1280x800.
 2. PNG encoding of those frames, measured separately (rollouts pay it per step).
-3. Rollout episodes per second (oracle, epsilon 0.3, 15 steps, logs written) with 1 and
-   2 worker processes, side by side.
+3. The README's calibration rollout (``rollout --split calibration --policy oracle
+   --epsilon 0.3 --max-steps 15``, every step logged, success_visible computed per
+   task) on an even spread of ``--episodes`` of its tasks, with 1 and 2 worker
+   processes, in PNG (the format before issue 20) and the default format, side by side.
+   Target: 2 workers at least 1.7x one worker on 2 cores.
 
-    python benchmarks/bench_sim.py [--tasks-per-app 12] [--episodes 60]
+    python benchmarks/bench_sim.py [--tasks-per-app 12] [--episodes 240]
 """
 
 from __future__ import annotations
 
 import argparse
+import multiprocessing as mp
 import tempfile
 import time
+from concurrent.futures import ProcessPoolExecutor
 
 from rich.console import Console
 from rich.table import Table
@@ -24,9 +29,12 @@ from cua_bench.envs.sim import SUPPORTED_APPS, SimDesktopEnv
 from cua_bench.policies import make_policy
 from cua_bench.resources import default_catalog_dir
 from cua_bench.rollout import RolloutConfig, png_bytes, run_rollout
+from cua_bench.screenshots import DEFAULT_SCREENSHOT_FORMAT
+from cua_bench.splits import build_splits, read_tasks
 from cua_bench.tasks import generate_tasks, load_catalog
 
 TARGET_STEPS = 200
+TARGET_SCALING = 1.7
 
 
 def step_rate(tasks, width: int, height: int) -> tuple[float, float, int, list]:
@@ -62,10 +70,21 @@ def png_rate(frames) -> tuple[float, float]:
     return len(frames) / dt, sum(sizes) / len(sizes) / 1024
 
 
+def calibration_rollout(tmp: str, fmt: str, workers: int, episodes: int) -> tuple[int, int, float]:
+    """(episodes, logged steps, seconds) of the README's calibration rollout on an even
+    spread of ``episodes`` of its tasks."""
+    calib = read_tasks(f"{tmp}/tasks", "calibration")
+    tasks = calib[:: max(1, len(calib) // episodes)][:episodes]
+    cfg = RolloutConfig(out=f"{tmp}/logs-{fmt}-{workers}", policy="oracle", epsilon=0.3,
+                        max_steps=15, screenshot_format=fmt)  # fmt: skip
+    summary = run_rollout(tasks, cfg, workers=workers)
+    return len(summary.episodes), sum(e.steps for e in summary.episodes), summary.seconds
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--tasks-per-app", type=int, default=12)
-    parser.add_argument("--episodes", type=int, default=60)
+    parser.add_argument("--episodes", type=int, default=240)
     parser.add_argument(
         "--repeat", type=int, default=3, help="runs of the step measurement; the best is shown"
     )
@@ -99,23 +118,32 @@ def main() -> None:
     console.print(table)
 
     roll = Table(
-        title=f"rollout: {args.episodes} episodes, oracle eps 0.3, max 15 steps, logs written"
+        title=f"README calibration rollout: {args.episodes} episodes, oracle eps 0.3, "
+        "max 15 steps, every step logged"
     )
-    roll.add_column("workers")
-    roll.add_column("episodes/s", justify="right")
-    roll.add_column("steps/s", justify="right")
-    pool = [t for app in sorted(SUPPORTED_APPS) for t in generate_tasks(catalog, apps=[app])]
-    episode_tasks = pool[:: max(1, len(pool) // args.episodes)][: args.episodes]
-    for workers in (1, 2):
-        with tempfile.TemporaryDirectory() as tmp:
-            cfg = RolloutConfig(out=f"{tmp}/logs", policy="oracle", epsilon=0.3, max_steps=15)
-            summary = run_rollout(episode_tasks, cfg, workers=workers)
-            n = len(summary.episodes)
-            steps = sum(e.steps for e in summary.episodes)
-            roll.add_row(
-                str(workers), f"{n / summary.seconds:.2f}", f"{steps / summary.seconds:.0f}"
-            )
+    for col in ("format", "workers", "episodes/s", "logged steps/s", "speed-up"):
+        roll.add_column(col, justify="right")
+    scaling = {}
+    with tempfile.TemporaryDirectory() as tmp:
+        build_splits(f"{tmp}/tasks", catalog, apps=sorted(SUPPORTED_APPS))
+        for fmt in ("png", DEFAULT_SCREENSHOT_FORMAT):
+            one = None
+            for workers in (1, 2):
+                # a fresh process per run, as the CLI: nothing cached from the run before
+                with ProcessPoolExecutor(1, mp_context=mp.get_context("spawn")) as pool:
+                    job = pool.submit(calibration_rollout, tmp, fmt, workers, args.episodes)
+                    episodes, steps, seconds = job.result()
+                rate = episodes / seconds
+                one = one or rate
+                scaling[fmt] = rate / one
+                roll.add_row(fmt, str(workers), f"{rate:.2f}", f"{steps / seconds:.0f}",
+                             f"{rate / one:.2f}x")  # fmt: skip
     console.print(roll)
+    s2 = scaling[DEFAULT_SCREENSHOT_FORMAT]
+    print(
+        f"2 workers vs 1 ({DEFAULT_SCREENSHOT_FORMAT}): {s2:.2f}x (target >= {TARGET_SCALING}: "
+        f"{'met' if s2 >= TARGET_SCALING else 'MISSED'})"
+    )
     r = rates[(1280, 800)][0]
     print(
         f"env steps/s per core at 1280x800: {r:.0f} (target >= {TARGET_STEPS}: {'met' if r >= TARGET_STEPS else 'MISSED'})"

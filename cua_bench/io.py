@@ -25,6 +25,17 @@ def _umask_mode(mode: int) -> int:
     return mode & ~current
 
 
+def check_output_dir(out: str | Path, *, overwrite: bool = False) -> None:
+    """Refuse ``out`` as a new output directory: a file, or an existing directory
+    without ``overwrite``. Commands call it before their work, so a taken ``--out``
+    fails at once instead of after minutes of generating."""
+    out = Path(out)
+    if out.exists() and not out.is_dir():
+        raise CuaBenchError(f"{out} exists and is not a directory")
+    if out.exists() and not overwrite:
+        raise CuaBenchError(f"{out} already exists; pass --overwrite to replace it")
+
+
 @contextmanager
 def atomic_directory(out: str | Path, *, overwrite: bool = False) -> Iterator[Path]:
     """Yield a fresh temporary directory that replaces ``out`` when the block succeeds.
@@ -36,10 +47,7 @@ def atomic_directory(out: str | Path, *, overwrite: bool = False) -> Iterator[Pa
     output, never none.
     """
     out = Path(out)
-    if out.exists() and not out.is_dir():
-        raise CuaBenchError(f"{out} exists and is not a directory")
-    if out.exists() and not overwrite:
-        raise CuaBenchError(f"{out} already exists; pass --overwrite to replace it")
+    check_output_dir(out, overwrite=overwrite)
     out.parent.mkdir(parents=True, exist_ok=True)
     remove_stale_temporaries(out)
     tmp = Path(

@@ -11,7 +11,6 @@ action under the factorized action distribution; the critic is not trained here.
 
 from __future__ import annotations
 
-import io
 import math
 import time
 from collections import Counter
@@ -21,7 +20,6 @@ from typing import Any
 
 import numpy as np
 import torch
-from PIL import Image
 
 from cua_bench.errors import CuaBenchError, first_line
 from cua_bench.policies.pixel import (
@@ -36,6 +34,7 @@ from cua_bench.policies.pixel import (
     token_ids,
 )
 from cua_bench.schema import Action
+from cua_bench.screenshots import decode_screenshot
 
 TRAIN_SPLIT = "rl_train"
 
@@ -54,9 +53,8 @@ class Demonstrations:
     inexpressible_steps: int = 0
 
 
-def _rgb(png: bytes) -> np.ndarray:
-    with Image.open(io.BytesIO(png)) as img:
-        return np.asarray(img.convert("RGB"))
+def _rgb(frame: bytes) -> np.ndarray:
+    return np.asarray(decode_screenshot(frame))
 
 
 def load_demonstrations(logs: Path, config: PixelConfig) -> Demonstrations:

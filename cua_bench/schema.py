@@ -27,13 +27,29 @@ import typing
 from collections.abc import Callable, Iterable
 from datetime import datetime, timezone
 from pathlib import Path
-from typing import Annotated, Any, ClassVar, Literal, Union
+from typing import TYPE_CHECKING, Annotated, Any, ClassVar, Literal, Union
 
-import datasets
 import pyarrow as pa
 from pydantic import BaseModel, ConfigDict, Field
 
 from cua_bench.errors import SchemaError
+from cua_bench.vocabulary import (  # noqa: F401 (re-exported: readers of records use them)
+    ACTION_KINDS,
+    EPISODE_OUTCOMES,
+    GENERATED_OSES,
+    GROUND_TRUTH_JUDGE,
+    LABEL_BASES,
+    NORM_MODES,
+    OS_NAMES,
+    RATES_AT,
+    REWARD_MODES,
+    RL_SPLITS,
+    SPLIT_NAMES,
+    VERDICTS,
+)
+
+if TYPE_CHECKING:  # `datasets` costs a second to import: only when a schema is built
+    import datasets
 
 SCHEMA_VERSION = 3
 """Version of the record layouts below. Bump it, and register an upgrade in
@@ -50,39 +66,6 @@ and ``Label.basis`` (null in older files), ``Reward.mode`` / ``rates_at`` / ``re
 VERSION_KEY = b"cua_bench.schema_version"
 RECORD_KEY = b"cua_bench.record"
 
-OS_NAMES = ("macos", "windows", "linux", "web", "android", "ios", "unknown")
-GENERATED_OSES = ("macos", "windows", "linux")
-SPLIT_NAMES = ("rl_train", "rl_test", "calibration")
-RL_SPLITS = ("rl_train", "rl_test")
-ACTION_KINDS = (
-    "click",
-    "double_click",
-    "triple_click",
-    "right_click",
-    "middle_click",
-    "drag",
-    "move",
-    "mouse_down",
-    "mouse_up",
-    "type",
-    "hotkey",
-    "key_down",
-    "key_up",
-    "scroll",
-    "wait",
-    "finished",
-    "fail",
-    "noop",
-)
-EPISODE_OUTCOMES = ("finished", "truncated", "error")
-REWARD_MODES = ("raw", "raw-scaled", "corrected", "soft-corrected", "ground-truth")
-RATES_AT = ("estimate", "lower", "upper")
-NORM_MODES = ("none", "global", "per-stratum")
-"""Return and advantage normalization of the trainer (``--return-norm``, ``--adv-norm``)."""
-LABEL_BASES = ("trajectory", "final_only")
-GROUND_TRUTH_JUDGE = "ground-truth"
-"""Judge id of ground-truth reward rows (their calibration hash is empty)."""
-VERDICTS = ("yes", "no", "abstain")
 
 OsName = Literal["macos", "windows", "linux", "web", "android", "ios", "unknown"]
 SplitName = Literal["rl_train", "rl_test", "calibration"]
@@ -575,6 +558,8 @@ def _marker(field: Any) -> str | None:
 
 
 def _feature_of_field(field: Any) -> Any:
+    import datasets
+
     mark = _marker(field)
     if mark == "image":
         return datasets.Image()
@@ -586,6 +571,8 @@ def _feature_of_field(field: Any) -> Any:
 
 
 def _feature_of(tp: Any) -> Any:
+    import datasets
+
     tp = _unwrap_optional(tp)
     origin = typing.get_origin(tp)
     if origin is Literal:
@@ -610,6 +597,8 @@ _SCHEMAS: dict[tuple[type, int], pa.Schema] = {}
 
 def _features_cache(cls: type[Record]) -> datasets.Features:
     if cls not in _FEATURES:
+        import datasets
+
         _FEATURES[cls] = datasets.Features(
             {name: _feature_of_field(f) for name, f in cls.model_fields.items()}
         )

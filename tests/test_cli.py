@@ -45,6 +45,10 @@ def test_build_splits_end_to_end(tmp_path):
     assert {r["os"] for s in ds for r in ds[s]} == {"linux", "windows"}
     again = run_cli("build-splits", "--out", str(out), "--apps", "text_editor")
     assert again.returncode == 2 and "already exists; pass --overwrite" in again.stderr
+    # the taken --out is refused before anything is read or generated: a catalog that
+    # does not exist is never reached
+    early = run_cli("build-splits", "--out", str(out), "--catalog", str(tmp_path / "none"))
+    assert early.returncode == 2 and "already exists; pass --overwrite" in early.stderr
 
 
 def test_bad_usage_exits_2_with_one_line(tmp_path):

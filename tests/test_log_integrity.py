@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import json
 import os
+import random
 import shutil
 import subprocess
 import sys
@@ -53,13 +54,19 @@ def test_every_batch_carries_column_checksums_and_the_format(tmp_path):
 
 
 def test_a_flipped_screenshot_byte_fails_only_readers_of_that_column(tmp_path):
-    write(tmp_path, 3)
+    # Shards are zstd-compressed: noise is stored in zstd's raw blocks, so the frame's
+    # bytes appear in the file as written and the flip lands inside it.
+    with LogWriter(tmp_path) as writer:
+        for i in range(3):
+            ep, steps = episode(i)
+            noise = random.Random(i).randbytes(40_000)
+            writer.write_episode(ep.model_copy(update={"final_screenshot": noise}), steps)
     shard = shard_paths(tmp_path / "episodes")[0]
     good = LogReader(tmp_path).episodes()[1].final_screenshot
     data = shard.read_bytes()
     flip(shard, data.index(good) + len(good) // 2)  # inside episode 1's final screenshot
     reader = LogReader(tmp_path)
-    # summaries without screenshots never read (or hash) that column
+    # summaries without screenshots never decompress, read or hash that column
     assert reader.summaries(with_screenshot=False).num_rows == 3
     with pytest.raises(CorruptShardError, match=r"byte offset \d+: column 'final_screenshot'"):
         reader.summaries()

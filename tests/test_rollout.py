@@ -2,12 +2,14 @@
 
 from __future__ import annotations
 
+import numpy as np
 import pytest
 
 from cua_bench.envs.sim import SimDesktopEnv
 from cua_bench.logs import LogReader
 from cua_bench.policies import make_policy, perturb_task
 from cua_bench.rollout import RolloutConfig, run_episode, run_rollout
+from cua_bench.screenshots import decode_screenshot
 from cua_bench.splits import build_splits
 from cua_bench.tasks import generate_tasks
 
@@ -19,8 +21,8 @@ def editor_tasks(catalog):
     return [t for t in generate_tasks(catalog, apps=["text_editor"]) if t.os == "linux"]
 
 
-def play(policy_name, task, seed, **kw):
-    env = SimDesktopEnv()
+def play(policy_name, task, seed, env=None, **kw):
+    env = env or SimDesktopEnv()
     policy = make_policy(policy_name, **kw)
     return run_episode(
         env, policy, task, seed=seed, max_steps=40, episode_id=f"e{seed}", env_id="cua-bench/sim-v0"
@@ -28,13 +30,16 @@ def play(policy_name, task, seed, **kw):
 
 
 def test_oracle_succeeds_and_logs_every_frame(editor_tasks):
-    episode, steps = play("oracle", editor_tasks[0], 3)
+    env = SimDesktopEnv()
+    episode, steps = play("oracle", editor_tasks[0], 3, env=env)
     assert episode.outcome == "finished" and episode.success is True
     assert [s.index for s in steps] == list(range(episode.num_steps))
+    # every frame in the default format (qoi), losslessly: the final one is the env's
     assert steps[-1].action.kind == "finished" and all(
-        s.screenshot.startswith(b"\x89PNG") for s in steps
+        s.screenshot.startswith(b"qoif") for s in steps
     )
-    assert episode.final_screenshot.startswith(b"\x89PNG")
+    final = np.asarray(decode_screenshot(episode.final_screenshot))
+    assert np.array_equal(final, np.asarray(env.screenshot()))
     # the judged frame is the observation after the last action, not the one before it
     assert episode.final_screenshot != steps[-2].screenshot
 

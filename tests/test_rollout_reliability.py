@@ -161,11 +161,12 @@ def test_two_runs_on_one_log_never_race(tmp_path, task_dir):
 
 @pytest.fixture
 def small_disk(tmp_path):
-    """A 400 KiB tmpfs (root only); the test grows it afterwards to resume."""
+    """A 128 KiB tmpfs (root only; a log of the N episodes takes about 270 KiB); the
+    test grows it afterwards to resume."""
     mount = tmp_path / "disk"
     mount.mkdir()
     res = subprocess.run(
-        ["mount", "-t", "tmpfs", "-o", "size=400k", "tmpfs", str(mount)], capture_output=True
+        ["mount", "-t", "tmpfs", "-o", "size=128k", "tmpfs", str(mount)], capture_output=True
     )
     if res.returncode != 0:
         pytest.skip(f"cannot mount a tmpfs here: {res.stderr.decode().strip()}")

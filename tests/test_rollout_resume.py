@@ -165,7 +165,10 @@ def test_resume_sets_a_damaged_shard_aside_and_runs_its_lost_episodes_again(tmp_
     partial = shard.with_name(shard.name + ".partial")
     shard.rename(partial)  # as a killed writer leaves it
     data = bytearray(partial.read_bytes())
-    at = data.index(editor_tasks[1].task_id.encode())  # in the second episode's steps
+    # Batch bodies are zstd-compressed, their checksums are not: damage the second
+    # batch's (the second episode's steps) checksum of its episode_id column
+    key = b'"episode_id": "'
+    at = data.index(key, data.index(key) + 1) + len(key)
     data[at : at + 8] = bytes(b ^ 0x5A for b in data[at : at + 8])  # 8 corrupted bytes
     partial.write_bytes(bytes(data))
     result = run_rollout(editor_tasks, config(out), resume=True)

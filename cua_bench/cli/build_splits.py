@@ -115,6 +115,9 @@ def build_splits(
       cua-bench build-splits --out out/rl --import omniact=~/data/omniact \\
           --import gui-world=~/data/GUI-World --import guide=~/data/GUIDE --skip-bad
     """
+    from cua_bench.io import check_output_dir
+
+    check_output_dir(out, overwrite=overwrite)  # before the catalog is even read
     from cua_bench.splits import build_splits as build
 
     pins = resolve_pins_option(pins_path, no_pins)

@@ -7,7 +7,7 @@ from pathlib import Path
 
 import click
 
-from cua_bench.cli.options import apps_option, os_option, seed_option
+from cua_bench.cli.options import apps_option, os_option, screenshot_format_option, seed_option
 from cua_bench.errors import CuaBenchError
 
 
@@ -35,6 +35,7 @@ from cua_bench.errors import CuaBenchError
 @click.option("--width", type=click.IntRange(640, 7680), default=1280, show_default=True)
 @click.option("--height", type=click.IntRange(400, 4320), default=800, show_default=True)
 @click.option("--resume", is_flag=True, help="Continue an evaluation run in --out.")
+@screenshot_format_option
 @os_option
 @apps_option
 @seed_option("Run seed (episodes) and bootstrap seed.")
@@ -64,6 +65,7 @@ def evaluate(
     width: int,
     height: int,
     resume: bool,
+    screenshot_format: str | None,
     oses: tuple[str, ...],
     apps: tuple[str, ...] | None,
     seed: int,
@@ -88,7 +90,7 @@ def evaluate(
         if not (policy and tasks_dir and out):
             raise CuaBenchError("evaluate needs --policy, --tasks and --out (or --logs LOGS)")
         _run(policy, tasks_dir, split, env_name, episodes_per_task, max_steps, workers,
-             limit, width, height, resume, oses, apps, seed, out)  # fmt: skip
+             limit, width, height, resume, screenshot_format, oses, apps, seed, out)  # fmt: skip
         logs = out
     elif policy or out:
         raise CuaBenchError("--logs reports on logged episodes: it takes no --policy or --out")
@@ -104,7 +106,7 @@ def evaluate(
 
 
 def _run(policy, tasks_dir, split, env_name, episodes_per_task, max_steps, workers, limit,
-         width, height, resume, oses, apps, seed, out) -> None:  # fmt: skip
+         width, height, resume, screenshot_format, oses, apps, seed, out) -> None:  # fmt: skip
     from cua_bench.cli.rollout import run_with_progress, runnable_tasks
     from cua_bench.envs.registry import resolve_env
     from cua_bench.policies import check_policy_spec
@@ -121,6 +123,7 @@ def _run(policy, tasks_dir, split, env_name, episodes_per_task, max_steps, worke
         env_kwargs={"width": width, "height": height},
         policy=policy,
         max_steps=max_steps,
+        screenshot_format=screenshot_format,
     )
     result = run_with_progress(
         "evaluate",

@@ -6,7 +6,7 @@ from pathlib import Path
 
 import click
 
-from cua_bench.schema import OS_NAMES, SPLIT_NAMES
+from cua_bench.vocabulary import OS_NAMES, SPLIT_NAMES
 
 FORMATS = ("session-log",)
 _SHOWN_SKIPS = 5

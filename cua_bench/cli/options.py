@@ -8,7 +8,7 @@ from typing import Any
 
 import click
 
-from cua_bench.schema import GENERATED_OSES
+from cua_bench.vocabulary import DEFAULT_SCREENSHOT_FORMAT, SCREENSHOT_FORMATS
 
 
 def _split_csv(
@@ -22,6 +22,8 @@ def _split_csv(
 def _split_os(
     ctx: click.Context, param: click.Parameter, value: tuple[str, ...]
 ) -> tuple[str, ...]:
+    from cua_bench.vocabulary import GENERATED_OSES
+
     items = _split_csv(ctx, param, value) or GENERATED_OSES
     bad = [o for o in items if o not in GENERATED_OSES]
     if bad:
@@ -62,6 +64,17 @@ def apps_option(fn: Callable[..., Any]) -> Callable[..., Any]:
         multiple=True,
         callback=_split_csv,
         help="App ids to include, comma-separated or repeated (default: all).",
+    )(fn)
+
+
+def screenshot_format_option(fn: Callable[..., Any]) -> Callable[..., Any]:
+    return click.option(
+        "--screenshot-format",
+        type=click.Choice(SCREENSHOT_FORMATS),
+        default=None,
+        help=f"How logged frames are encoded, all lossless and read by Pillow: tga (fastest, "
+        f"and smallest in a log), webp (smallest as a file), png (default: "
+        f"{DEFAULT_SCREENSHOT_FORMAT}; a resume keeps the run's).",
     )(fn)
 
 

@@ -10,7 +10,7 @@ from typing import Any
 import click
 from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
 
-from cua_bench.cli.options import apps_option, os_option, seed_option
+from cua_bench.cli.options import apps_option, os_option, screenshot_format_option, seed_option
 from cua_bench.errors import CuaBenchError
 
 
@@ -96,6 +96,7 @@ from cua_bench.errors import CuaBenchError
 )
 @click.option("--width", type=click.IntRange(640, 7680), default=1280, show_default=True)
 @click.option("--height", type=click.IntRange(400, 4320), default=800, show_default=True)
+@screenshot_format_option
 @os_option
 @apps_option
 @seed_option("Run seed: episode seeds derive from it, the task and the episode index.")
@@ -117,6 +118,7 @@ def rollout(
     judgeability_path: Path | None,
     width: int,
     height: int,
+    screenshot_format: str | None,
     oses: tuple[str, ...],
     apps: tuple[str, ...] | None,
     seed: int,
@@ -167,6 +169,7 @@ def rollout(
         policy=policy,
         epsilon=epsilon,
         max_steps=max_steps,
+        screenshot_format=screenshot_format,
         judgeability=judgeability,
     )
     result = run_with_progress(

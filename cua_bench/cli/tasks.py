@@ -60,11 +60,11 @@ def list_cmd(
       cua-bench tasks list --env sim
       cua-bench tasks list calculator --os windows
     """
-    from cua_bench.tasks import generate_tasks
-
-    cat = load_catalog_from(catalog)
     console = Console()
     if app is not None:
+        from cua_bench.tasks import generate_tasks
+
+        cat = load_catalog_from(catalog)
         generated = generate_tasks(cat, seed=seed, oses=oses, apps=[app])
         if as_json:
             for t in generated:
@@ -77,32 +77,32 @@ def list_cmd(
             table.add_row(t.task_id, t.instruction)
         console.print(table)
         return
+    from cua_bench.resources import default_catalog_dir
+    from cua_bench.tasks import catalog_overview
+
+    root = catalog or default_catalog_dir()
+    overview = catalog_overview(root)  # counted, not validated: `tasks validate` does that
     supported: dict[str, bool] | None = None
     if env_name is not None:
         from cua_bench.envs.registry import env_id, supports
 
         env_id(env_name)
-        supported = {a: supports(env_name, a) for a in cat.app_ids()}
+        supported = {row.id: supports(env_name, row.id) for row, _n in overview}
     if as_json:
-        for a in cat.app_ids():
-            extra = {"supported": supported[a]} if supported is not None else {}
-            row = {
-                **cat.apps[a].model_dump(),
-                "templates": len(cat.app_catalogs[a].templates),
-                **extra,
-            }
-            click.echo(json.dumps(row))
+        for row, n in overview:
+            extra = {"supported": supported[row.id]} if supported is not None else {}
+            click.echo(json.dumps({**row.model_dump(), "templates": n, **extra}))
         return
     columns = ["row", "app", "category", "macOS", "Windows", "Linux", "templates"]
-    table = Table(title=f"{len(cat.app_ids())} apps in {cat.root}")
+    table = Table(title=f"{len(overview)} apps in {root}")
     for col in columns + ([env_name] if supported is not None else []):
         table.add_column(col)
-    for a in cat.app_ids():
-        row = cat.apps[a]
-        cells = [str(row.row), a, row.category, row.names.macos, row.names.windows, row.names.linux]
-        cells.append(str(len(cat.app_catalogs[a].templates)))
+    for row, n in overview:
+        names = row.names
+        cells = [str(row.row), row.id, row.category, names.macos, names.windows, names.linux]
+        cells.append(str(n))
         if supported is not None:
-            cells.append("yes" if supported[a] else "-")
+            cells.append("yes" if supported[row.id] else "-")
         table.add_row(*cells)
     console.print(table)
     if supported is not None:

@@ -7,8 +7,7 @@ The names below are imported on first use, so ``cua-bench --help`` and the confi
 
 from __future__ import annotations
 
-import importlib
-from typing import Any
+from cua_bench.lazy import lazy_exports
 
 _EXPORTS = {
     "FinetuneConfig": "config",
@@ -35,9 +34,4 @@ _EXPORTS = {
 __all__ = sorted(_EXPORTS)
 
 
-def __getattr__(name: str) -> Any:
-    if name not in _EXPORTS:
-        raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
-    value = getattr(importlib.import_module(f"{__name__}.{_EXPORTS[name]}"), name)
-    globals()[name] = value
-    return value
+__getattr__ = lazy_exports(__name__, _EXPORTS, globals())

@@ -9,7 +9,7 @@ from __future__ import annotations
 from dataclasses import asdict, dataclass, field, fields
 from typing import Any
 
-from cua_bench.schema import GENERATED_OSES, NORM_MODES, RATES_AT, REWARD_MODES
+from cua_bench.vocabulary import GENERATED_OSES, NORM_MODES, RATES_AT, REWARD_MODES
 
 SCREENSHOT_MODES = ("all", "final", "none")
 

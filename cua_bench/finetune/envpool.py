@@ -31,10 +31,10 @@ import numpy as np
 
 from cua_bench.envs.registry import make_env
 from cua_bench.policies.pixel import downscale
-from cua_bench.rollout.episode import png_bytes
 from cua_bench.rollout.judgeability import success_visible_of
 from cua_bench.rollout.supervisor import WorkerFailed, exit_text
 from cua_bench.schema import Action, Task, utc_now
+from cua_bench.screenshots import png_bytes
 
 
 @dataclass(frozen=True)

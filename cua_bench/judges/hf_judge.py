@@ -35,7 +35,6 @@ from __future__ import annotations
 
 import hashlib
 import inspect
-import io
 from pathlib import Path
 from typing import Any
 
@@ -356,8 +355,9 @@ class UnreadableFrame(CuaBenchError):
 def _image(frame: bytes) -> Any:
     from PIL import Image, UnidentifiedImageError
 
+    from cua_bench.screenshots import decode_screenshot
+
     try:
-        with Image.open(io.BytesIO(frame)) as img:
-            return img.convert("RGB")
+        return decode_screenshot(frame)
     except (UnidentifiedImageError, OSError, ValueError, Image.DecompressionBombError) as err:
         raise UnreadableFrame(first_line(err)) from None

@@ -51,6 +51,7 @@ from cua_bench.errors import CuaBenchError
 from cua_bench.judges.base import BaseJudge, JudgeInput, JudgeOutput
 from cua_bench.judges.registry import JudgeArgError, Param, parse_args, register_judge
 from cua_bench.schema import JudgeIdentity
+from cua_bench.screenshots import viewable
 
 PACKAGE = "rapidocr-onnxruntime"
 TARGET_RULE = "ocr-targets-v1"
@@ -205,7 +206,8 @@ class OCRJudge(BaseJudge):
             # Score 0: keep every line, so min_score is ours and one cache serves all.
             self._ocr = RapidOCR(text_score=0.0)
         try:
-            result, _ = self._ocr(frame)
+            # the engine reads PNG, JPEG and WebP (OpenCV), not a tga log's frames
+            result, _ = self._ocr(viewable(frame))
         except Exception as err:  # the engine raises its own LoadImageError
             raise UnreadableFrame(f"frame is not a readable image ({type(err).__name__})") from None
         return [(str(text), float(score)) for _box, text, score in result or []]

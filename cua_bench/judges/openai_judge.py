@@ -45,6 +45,7 @@ from cua_bench.judges.parsing import parse_verdict
 from cua_bench.judges.prompts import PromptError, load_prompt
 from cua_bench.judges.registry import JudgeArgError, Param, parse_args, register_judge
 from cua_bench.schema import JudgeIdentity
+from cua_bench.screenshots import image_format, viewable
 
 MESSAGE_LAYOUT = "user[image_url(final frame),text(prompt)]-v1"
 """How a request is laid out (in the identity: changing it may change verdicts)."""
@@ -66,9 +67,11 @@ class JudgeRequestError(ChatRequestError):
 
 
 def image_data_url(frame: bytes) -> str:
-    """``data:image/...;base64,...`` of a frame (PNG unless its bytes say JPEG)."""
-    mime = "image/jpeg" if frame[:3] == b"\xff\xd8\xff" else "image/png"
-    return f"data:{mime};base64,{base64.b64encode(frame).decode('ascii')}"
+    """``data:image/...;base64,...`` of a frame: PNG, WebP and JPEG as they are, any
+    other format (a ``tga`` log's frames) converted to PNG, which every server takes."""
+    data = viewable(frame)
+    mime = f"image/{image_format(data)}"
+    return f"data:{mime};base64,{base64.b64encode(data).decode('ascii')}"
 
 
 def reply_text(body: str) -> str | None:

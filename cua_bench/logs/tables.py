@@ -15,6 +15,11 @@ it stays partial, and resuming keeps its complete batches.
 
 Shard names start with the writer's creation time, so sorting names orders shards by
 when they were started.
+
+Batches are zstd-compressed (:data:`IPC_OPTIONS`; Arrow decompresses them on read, so
+any reader of Arrow streams reads them): it packs the run-length-encoded ``tga``
+screenshots of an episode's batch to a quarter of the size of PNGs, and costs a
+fraction of a millisecond on already compressed ones.
 """
 
 from __future__ import annotations
@@ -48,6 +53,8 @@ from cua_bench.logs.integrity import (
 )
 from cua_bench.schema import Record, to_table, upgrade_table
 
+IPC_OPTIONS = pa.ipc.IpcWriteOptions(compression=pa.Codec("zstd", compression_level=1))
+"""How every shard is written: level 1 is as small as level 3 on frames, and faster."""
 FINAL = ".arrow"
 PARTIAL = ".arrow.partial"
 _CREATE = os.O_WRONLY | os.O_CREAT | os.O_EXCL | os.O_NOFOLLOW | os.O_CLOEXEC
@@ -113,7 +120,9 @@ class ShardWriter:
         self._seq += 1
         self._fh = create_exclusive(self._path)
         fcntl.flock(self._fh.fileno(), fcntl.LOCK_EX | fcntl.LOCK_NB)  # "a writer is alive"
-        self._ipc = pa.ipc.new_stream(self._fh, stream_schema(self.cls.arrow_schema()))
+        self._ipc = pa.ipc.new_stream(
+            self._fh, stream_schema(self.cls.arrow_schema()), options=IPC_OPTIONS
+        )
         self._flush()
         self._rows = self._bytes = 0
 
@@ -320,6 +329,14 @@ def read_batches(
         info.format = log_format(schema, file=path)
         checked = checksummed(info.format)
         schema_sum = schema_digest(schema) if checked else None
+        wanted = [i for i, name in enumerate(schema.names) if columns is None or name in columns]
+        if columns is not None and 0 < len(wanted) < len(schema.names):
+            # decode only the asked-for columns: the others (screenshots) are never
+            # decompressed, so a damaged one fails only the readers that ask for it
+            source.seek(0)
+            reader = pa.ipc.open_stream(
+                source, options=pa.ipc.IpcReadOptions(included_fields=wanted)
+            )
         index = 0
         while True:
             offset = source.tell()
@@ -492,7 +509,7 @@ def write_shard(
     schema_sum = schema_digest(schema)
     try:
         with create_exclusive(tmp) as fh:
-            with pa.ipc.new_stream(fh, schema) as ipc:
+            with pa.ipc.new_stream(fh, schema, options=IPC_OPTIONS) as ipc:
                 stamps = list(written) if written is not None else [None] * len(batches)
                 if compact:
                     table = pa.Table.from_batches(batches).combine_chunks()

@@ -151,7 +151,7 @@ class OpenAIPolicy:
             return self._queue.pop(0)
         from cua_bench.chat import ChatRequestError
         from cua_bench.judges.openai_judge import image_data_url, reply_text
-        from cua_bench.rollout.episode import png_bytes
+        from cua_bench.screenshots import png_bytes
 
         shot = observation["screenshot"]
         url = image_data_url(png_bytes(shot))

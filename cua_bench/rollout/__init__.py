@@ -1,6 +1,6 @@
 """Rollouts: episodes of a policy in an environment, written to trajectory logs."""
 
-from cua_bench.rollout.episode import EpisodeInterrupted, png_bytes, run_episode
+from cua_bench.rollout.episode import EpisodeInterrupted, run_episode
 from cua_bench.rollout.judgeability import read_judgeability, success_visible_of
 from cua_bench.rollout.manifest import RunManifest, read_manifest, write_manifest
 from cua_bench.rollout.runner import (
@@ -13,6 +13,7 @@ from cua_bench.rollout.runner import (
 )
 from cua_bench.rollout.supervisor import RolloutInterrupted, WorkerFailed
 from cua_bench.rollout.worker import EpisodeSummary, RolloutConfig, WorkItem
+from cua_bench.screenshots import png_bytes
 
 __all__ = [
     "EpisodeInterrupted",

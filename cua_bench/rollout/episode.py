@@ -12,32 +12,15 @@ after the episode's clock has stopped (:mod:`cua_bench.rollout.judgeability`).
 
 from __future__ import annotations
 
-import io
 import time
 import traceback
 from collections.abc import Callable
 from typing import Any
 
-import numpy as np
-from PIL import Image
-
 from cua_bench.policies.base import Policy
 from cua_bench.rollout.judgeability import JudgeabilityTable, success_visible_of
 from cua_bench.schema import Episode, Step, Task, utc_now
-
-PNG_COMPRESS_LEVEL = 1  # fast: screenshots are flat UI colours that compress well anyway
-
-
-def png_bytes(frame: Any) -> bytes:
-    """PNG of an observation frame (a PIL image or an HxWx3 uint8 array)."""
-    img = (
-        frame
-        if isinstance(frame, Image.Image)
-        else Image.fromarray(np.asarray(frame, dtype=np.uint8))
-    )
-    buf = io.BytesIO()
-    img.save(buf, "PNG", compress_level=PNG_COMPRESS_LEVEL)
-    return buf.getvalue()
+from cua_bench.screenshots import DEFAULT_SCREENSHOT_FORMAT, encode_screenshot
 
 
 class EpisodeInterrupted(Exception):
@@ -57,6 +40,7 @@ def run_episode(
     should_stop: Callable[[], bool] | None = None,
     heartbeat: Callable[[], None] | None = None,
     judgeability: JudgeabilityTable | None = None,
+    screenshot_format: str = DEFAULT_SCREENSHOT_FORMAT,
 ) -> tuple[Episode, list[Step]]:
     """Run one episode and return its records (nothing is written here).
 
@@ -64,6 +48,7 @@ def run_episode(
     :class:`EpisodeInterrupted`. ``heartbeat`` is called at every step, so a supervisor
     can tell a slow worker from a hung one. ``judgeability`` holds precomputed
     success_visible values by (task id, look); tasks it lacks ask the environment.
+    ``screenshot_format`` encodes every frame (:mod:`cua_bench.screenshots`).
     """
     steps: list[Step] = []
     started = utc_now()
@@ -81,7 +66,7 @@ def run_episode(
                 heartbeat()
             t0 = time.perf_counter()
             out = policy.act(obs)
-            shot = png_bytes(obs["screenshot"])
+            shot = encode_screenshot(obs["screenshot"], screenshot_format)
             obs, _reward, terminated, truncated, info = env.step(out.action)
             steps.append(
                 Step(
@@ -103,7 +88,7 @@ def run_episode(
                 break
             if truncated:
                 break
-        final = png_bytes(obs["screenshot"])
+        final = encode_screenshot(obs["screenshot"], screenshot_format)
         success, detail = info.get("success"), info.get("success_detail")
         passed, total = info.get("checks_passed"), info.get("checks_total")
     except EpisodeInterrupted:

@@ -5,7 +5,8 @@ configuration, the step budget, the seed and the toolkit, schema and log format
 versions. ``run_id`` is the first 12 hex digits of the sha256 of its canonical JSON,
 so the same configuration and seed always give the same episode ids and different
 configurations never share one. A resume with a different manifest is refused with
-the fields that differ. Which tasks run, and how many episodes each, is not part of
+the fields that differ (a resume that names no screenshot format keeps the run's).
+Which tasks run, and how many episodes each, is not part of
 it: a resume may add tasks or episodes to the same run.
 """
 
@@ -53,9 +54,21 @@ class RunManifest:
     """A log written before manifests (episode ids ``<task_id>#<k>``) adopted on resume."""
     extra: dict[str, Any] = field(default_factory=dict)
     """Anything else a producer (the trainer) fixes for the run."""
+    screenshot_format: str | None = None
+    """How the run's frames are encoded (``tga``, ``webp``, ``png``); None: PNG, in a run
+    written before the choice existed (left out of the canonical JSON, so such a run
+    keeps its id)."""
 
     def canonical(self) -> str:
-        return json.dumps(asdict(self), sort_keys=True, separators=(",", ":"), default=str)
+        body = asdict(self)
+        if body["screenshot_format"] is None:
+            del body["screenshot_format"]
+        return json.dumps(body, sort_keys=True, separators=(",", ":"), default=str)
+
+    @property
+    def frames_format(self) -> str:
+        """The format the run's frames are written in."""
+        return self.screenshot_format or "png"
 
     @property
     def run_id(self) -> str:

@@ -48,6 +48,7 @@ from cua_bench.rollout.worker import (
     stop_on_signals,
 )
 from cua_bench.schema import SCHEMA_VERSION, Task
+from cua_bench.screenshots import DEFAULT_SCREENSHOT_FORMAT
 from cua_bench.tasks.generate import stable_seed
 
 
@@ -95,6 +96,7 @@ def make_manifest(config: RolloutConfig, seed: int) -> RunManifest:
         policy_config=dict(policy.config),
         max_steps=config.max_steps,
         seed=seed,
+        screenshot_format=config.screenshot_format or DEFAULT_SCREENSHOT_FORMAT,
         toolkit_version=__version__,
         schema_version=SCHEMA_VERSION,
         log_format=LOG_FORMAT_VERSION,
@@ -166,10 +168,17 @@ def run_totals(reader: LogReader, examples: int = 3) -> RunTotals:
 
 
 def _resolve_manifest(
-    out: Path, manifest: RunManifest, has_log: bool, resume: bool, notices: list[str]
+    out: Path,
+    manifest: RunManifest,
+    has_log: bool,
+    resume: bool,
+    notices: list[str],
+    *,
+    keep_format: bool = False,
 ) -> RunManifest:
     """The run's manifest: the one in ``out`` when resuming (refusing another
-    configuration), a new one otherwise (a manifest with no episode yet is replaced)."""
+    configuration), a new one otherwise (a manifest with no episode yet is replaced).
+    ``keep_format``: no screenshot format was asked for, so a resume keeps the run's."""
     if not has_log:
         return manifest
     if not resume:
@@ -182,7 +191,8 @@ def _resolve_manifest(
             f"{out} was written before run manifests: its configuration cannot be checked; "
             "this run's manifest is recorded now and its episode ids keep the <task_id>#<k> form"
         )
-        return replace(manifest, legacy_episode_ids=True)
+        legacy = replace(manifest, legacy_episode_ids=True)
+        return replace(legacy, screenshot_format=None) if keep_format else legacy
     if existing.schema_version > SCHEMA_VERSION:
         raise CuaBenchError(
             f"--resume: {out} was written with schema_version {existing.schema_version}, "
@@ -202,6 +212,8 @@ def _resolve_manifest(
         legacy_episode_ids=existing.legacy_episode_ids,
         schema_version=existing.schema_version,
     )
+    if keep_format:
+        candidate = replace(candidate, screenshot_format=existing.screenshot_format)
     if existing != candidate:
         diff = "; ".join(candidate.differences(existing))
         raise CuaBenchError(
@@ -245,13 +257,15 @@ def run_rollout(
         except OSError as err:
             raise CuaBenchError(f"cannot write logs to {out}: {describe(err)}") from None
         notices: list[str] = []
-        manifest = _resolve_manifest(out, manifest, has_log, resume, notices)
+        manifest = _resolve_manifest(
+            out, manifest, has_log, resume, notices, keep_format=config.screenshot_format is None
+        )
         done: set[str] = set()
         if has_log:
             notices += recover(out).lines()
             done = completed_episodes(LogReader(out), retry_errors=retry_errors)
         write_manifest(out, manifest)
-        config = replace(config, run_id=manifest.run_id)
+        config = replace(config, run_id=manifest.run_id, screenshot_format=manifest.frames_format)
         items = plan(list(tasks), episodes_per_task=episodes_per_task, seed=seed, manifest=manifest)
         todo = [i for i in items if i.episode_id not in done]
         if on_plan:

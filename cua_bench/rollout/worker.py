@@ -21,6 +21,7 @@ from cua_bench.logs import LogWriter
 from cua_bench.policies import make_policy
 from cua_bench.rollout.episode import run_episode
 from cua_bench.schema import Task
+from cua_bench.screenshots import DEFAULT_SCREENSHOT_FORMAT
 
 
 @dataclass(frozen=True)
@@ -34,6 +35,9 @@ class RolloutConfig:
     epsilon: float = 0.0
     max_steps: int = 15
     run_id: str | None = None
+    screenshot_format: str | None = None
+    """How frames are encoded (:data:`cua_bench.screenshots.SCREENSHOT_FORMATS`); None:
+    the run manifest's on a resume, else the default."""
     judgeability: dict[tuple[str, str], bool | None] = field(default_factory=dict, repr=False)
     """Precomputed success_visible by (task id, look) (``--judgeability``); tasks missing
     from it are computed by the environment. Not in the manifest: it changes no step."""
@@ -115,6 +119,7 @@ class EpisodeWorker:
             should_stop=should_stop,
             heartbeat=heartbeat,
             judgeability=cfg.judgeability,
+            screenshot_format=cfg.screenshot_format or DEFAULT_SCREENSHOT_FORMAT,
         )
         try:
             self.writer.write_episode(episode, steps)

@@ -34,7 +34,7 @@ from cua_bench.importers import (
     merge_imported,
     source_name,
 )
-from cua_bench.io import atomic_directory, atomic_write_text
+from cua_bench.io import atomic_directory, atomic_write_text, check_output_dir
 from cua_bench.schema import SCHEMA_VERSION, SPLIT_NAMES, SplitAssignment, Task, to_table
 from cua_bench.splits.assign import assign_splits, assignment_table, with_splits
 from cua_bench.splits.card import render_task_card
@@ -140,6 +140,7 @@ def build_splits(
     """
     from cua_bench.schema import GENERATED_OSES, RL_SPLITS
 
+    check_output_dir(out, overwrite=overwrite)  # before minutes of generating
     oses = tuple(oses or GENERATED_OSES)
     if import_split not in RL_SPLITS:
         raise CuaBenchError(

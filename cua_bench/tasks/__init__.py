@@ -1,44 +1,38 @@
-"""Task catalogs, the generator, and the quality rules tasks must pass."""
+"""Task catalogs, the generator, and the quality rules tasks must pass.
 
-from cua_bench.tasks.catalog import AppCatalog, AppRow, Catalog, Template, load_catalog, suggest
-from cua_bench.tasks.generate import (
-    GENERATOR_VERSION,
-    TASKS_PER_APP,
-    GeneratedTask,
-    LogicalTask,
-    generate_detailed,
-    generate_logical,
-    generate_tasks,
-    render_task,
-    stable_seed,
-)
-from cua_bench.tasks.lint import (
-    MIN_TEMPLATES,
-    Problem,
-    check_generated,
-    lint_wording,
-    normalize_instruction,
-)
+The names below are imported on first use, so reading a catalog (``tasks list``) does
+not pay for the generator and the record schema (pyarrow) it imports.
+"""
 
-__all__ = [
-    "GENERATOR_VERSION",
-    "MIN_TEMPLATES",
-    "TASKS_PER_APP",
-    "AppCatalog",
-    "AppRow",
-    "Catalog",
-    "GeneratedTask",
-    "LogicalTask",
-    "Problem",
-    "Template",
-    "check_generated",
-    "generate_detailed",
-    "generate_logical",
-    "generate_tasks",
-    "lint_wording",
-    "load_catalog",
-    "normalize_instruction",
-    "render_task",
-    "stable_seed",
-    "suggest",
-]
+from __future__ import annotations
+
+from cua_bench.lazy import lazy_exports
+
+_EXPORTS = {
+    "AppCatalog": "catalog",
+    "AppRow": "catalog",
+    "Catalog": "catalog",
+    "Template": "catalog",
+    "catalog_overview": "catalog",
+    "load_catalog": "catalog",
+    "suggest": "catalog",
+    "GENERATOR_VERSION": "generate",
+    "TASKS_PER_APP": "generate",
+    "GeneratedTask": "generate",
+    "LogicalTask": "generate",
+    "generate_detailed": "generate",
+    "generate_logical": "generate",
+    "generate_tasks": "generate",
+    "render_task": "generate",
+    "stable_seed": "generate",
+    "MIN_TEMPLATES": "lint",
+    "Problem": "lint",
+    "check_generated": "lint",
+    "lint_wording": "lint",
+    "normalize_instruction": "lint",
+}
+
+__all__ = sorted(_EXPORTS)
+
+
+__getattr__ = lazy_exports(__name__, _EXPORTS, globals())

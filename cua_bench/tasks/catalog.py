@@ -25,7 +25,6 @@ import yaml
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator, model_validator
 
 from cua_bench.errors import CatalogError
-from cua_bench.schema import GENERATED_OSES
 from cua_bench.tasks.render import (
     RenderError,
     expression_names,
@@ -34,6 +33,8 @@ from cua_bench.tasks.render import (
     per_os_covers_all,
     placeholders,
 )
+from cua_bench.tasks.yaml_cache import load_cached
+from cua_bench.vocabulary import GENERATED_OSES
 
 ID_PATTERN = r"^[a-z][a-z0-9_]*$"
 MAX_PER_TEMPLATE = 6
@@ -262,7 +263,7 @@ def _read_yaml(path: Path) -> Any:
     except (OSError, UnicodeDecodeError) as err:
         raise CatalogError(f"cannot read: {err}", file=path) from None
     try:
-        return yaml.load(text, Loader=_SAFE_LOADER)
+        return load_cached(text, lambda t: yaml.load(t, Loader=_SAFE_LOADER))
     except yaml.MarkedYAMLError as err:
         mark = err.problem_mark
         where = f"line {mark.line + 1}, column {mark.column + 1}: " if mark else ""
@@ -304,6 +305,26 @@ def load_apps(root: str | Path) -> dict[str, AppRow]:
     """Only the app rows of a catalog (``apps.yaml``), by id."""
     path = Path(root) / "apps.yaml"
     return {row.id: row for row in _parse(AppsFile, _read_yaml(path), path).apps}
+
+
+def catalog_overview(root: str | Path) -> list[tuple[AppRow, int]]:
+    """Each app row of the catalog at ``root`` with its templates file's number of
+    templates, in row order: what ``tasks list`` shows. The templates are counted, not
+    validated (:func:`load_catalog` and ``tasks validate`` do that), so it answers at
+    once; an unreadable or malformed file is still a :class:`CatalogError`."""
+    root = Path(root)
+    if not root.is_dir():
+        raise CatalogError("catalog directory not found", file=root)
+    apps = load_apps(root)
+    counts: dict[str, int] = {}
+    for path in sorted((root / "templates").glob("*.yaml")):
+        raw = _read_yaml(path)
+        templates = raw.get("templates") if isinstance(raw, dict) else None
+        if not isinstance(templates, list):
+            raise CatalogError("expected a mapping with a 'templates' list", file=path)
+        counts[path.stem] = len(templates)
+    rows = sorted((row for row in apps.values() if row.id in counts), key=lambda r: r.row)
+    return [(row, counts[row.id]) for row in rows]
 
 
 def load_catalog(root: str | Path) -> Catalog:
