@@ -100,7 +100,8 @@ class _JsonColumn:
 
 
 ImageBytes = Annotated[bytes | None, _ImageColumn()]
-"""Encoded image (PNG) bytes; ``None`` when there is no image."""
+"""Encoded image bytes, lossless (a log frame is in its run's ``screenshot_format``: QOI,
+TGA, WebP or PNG; :mod:`cua_bench.screenshots`); ``None`` when there is no image."""
 
 JsonValue = Annotated[Any, _JsonColumn()]
 """Any JSON value; stored with sorted keys so equal values give equal bytes."""
