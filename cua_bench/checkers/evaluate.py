@@ -12,6 +12,7 @@ import re
 from dataclasses import dataclass, field
 from typing import Any, Protocol
 
+from cua_bench.bounded_regex import bounded_search
 from cua_bench.checkers.spec import parse_checker
 
 _MISSING = object()
@@ -144,9 +145,11 @@ def compare(
         return found if op == "contains" else not found
     if op == "in":
         return any(_equal(actual, option, match) for option in expected)
-    if op == "matches":
-        flags = 0 if match == "exact" else re.IGNORECASE
-        return re.search(str(expected), str(actual), flags) is not None
+    if op == "matches":  # a pattern from a task: time-limited (RegexTimeout ends the episode)
+        found = bounded_search(
+            str(expected), str(actual), ignore_case=match != "exact", what="checker 'matches'"
+        )
+        return found is not None
     a, e = _as_number(actual), _as_number(expected)
     if a is None or e is None:
         return False

@@ -24,6 +24,7 @@ from typing import Any
 import yaml
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator, model_validator
 
+from cua_bench.bounded_regex import compile_pattern
 from cua_bench.errors import CatalogError
 from cua_bench.tasks.render import (
     RenderError,
@@ -179,14 +180,8 @@ class LintRule(_Strict):
     @field_validator("pattern")
     @classmethod
     def _compiles(cls, value: str) -> str:
-        try:
-            re.compile(value)
-        except re.error as err:
-            raise ValueError(f"pattern {value!r} is not a valid regex: {err}") from None
+        compile_pattern(value)  # ValueError naming the pattern
         return value
-
-    def compiled(self) -> re.Pattern[str]:
-        return re.compile(self.pattern, re.IGNORECASE if self.ignore_case else 0)
 
 
 class LintFile(_Strict):

@@ -18,6 +18,7 @@ import re
 from collections import Counter, defaultdict
 from collections.abc import Sequence
 
+from cua_bench.bounded_regex import RegexTimeout, bounded_search
 from cua_bench.tasks.catalog import MAX_PER_TEMPLATE, Catalog
 from cua_bench.tasks.checker_lint import lint_checkers, lint_slot_use
 from cua_bench.tasks.coherence_lint import lint_coherence
@@ -36,12 +37,22 @@ def normalize_instruction(text: str) -> str:
 
 def lint_wording(catalog: Catalog, generated: Sequence[GeneratedTask]) -> list[Problem]:
     """Instructions that use another OS's wording (Ctrl on macOS, Trash on Windows, ...)."""
-    rules = [(r, r.compiled()) for r in catalog.lint_rules]
     problems = []
+    timed_out: set[str] = set()
     for g in generated:
         t = g.task
-        for rule, pattern in rules:
-            if t.os in rule.os and (m := pattern.search(t.instruction)):
+        for rule in catalog.lint_rules:
+            if t.os not in rule.os or rule.id in timed_out:
+                continue
+            try:  # the rule's pattern is time-limited: one that hangs is one problem
+                m = bounded_search(rule.pattern, t.instruction, ignore_case=rule.ignore_case,
+                                   what=f"wording rule {rule.id!r}")  # fmt: skip
+            except RegexTimeout as err:
+                timed_out.add(rule.id)  # once: not 0.5 s on each of thousands of tasks
+                problems.append(Problem("wording", t.app, str(err), os=t.os,
+                                        template=t.template_id, task_id=t.task_id))  # fmt: skip
+                continue
+            if m:
                 problems.append(
                     Problem(
                         "wording",
