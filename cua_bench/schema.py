@@ -67,28 +67,10 @@ VERSION_KEY = b"cua_bench.schema_version"
 RECORD_KEY = b"cua_bench.record"
 
 
-OsName = Literal["macos", "windows", "linux", "web", "android", "ios", "unknown"]
-SplitName = Literal["rl_train", "rl_test", "calibration"]
-ActionKind = Literal[
-    "click",
-    "double_click",
-    "triple_click",
-    "right_click",
-    "middle_click",
-    "drag",
-    "move",
-    "mouse_down",
-    "mouse_up",
-    "type",
-    "hotkey",
-    "key_down",
-    "key_up",
-    "scroll",
-    "wait",
-    "finished",
-    "fail",
-    "noop",
-]
+# the Literal types of the record fields, from the one list of each in vocabulary.py
+OsName = Literal[OS_NAMES]
+SplitName = Literal[SPLIT_NAMES]
+ActionKind = Literal[ACTION_KINDS]
 
 
 class _ImageColumn:

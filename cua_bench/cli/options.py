@@ -72,18 +72,24 @@ def screenshot_format_option(fn: Callable[..., Any]) -> Callable[..., Any]:
         "--screenshot-format",
         type=click.Choice(SCREENSHOT_FORMATS),
         default=None,
-        help=f"How logged frames are encoded, all lossless and read by Pillow: tga (fastest, "
-        f"and smallest in a log), webp (smallest as a file), png (default: "
-        f"{DEFAULT_SCREENSHOT_FORMAT}; a resume keeps the run's).",
+        help=f"How logged frames are encoded, all lossless and read by Pillow: qoi (fastest, "
+        f"and smallest in a log), tga (fast, decoded fast by plain Pillow), webp (smallest "
+        f"as a file), png (default: {DEFAULT_SCREENSHOT_FORMAT}; a resume keeps the run's).",
     )(fn)
+
+
+def catalog_root(path: Path | None) -> Path:
+    """``--catalog``, or the default catalog directory."""
+    from cua_bench.resources import default_catalog_dir
+
+    return path or default_catalog_dir()
 
 
 def load_catalog_from(path: Path | None) -> Any:
     """The catalog at ``path``, or the default one."""
-    from cua_bench.resources import default_catalog_dir
     from cua_bench.tasks import load_catalog
 
-    return load_catalog(path or default_catalog_dir())
+    return load_catalog(catalog_root(path))
 
 
 def skip_bad_option(fn: Callable[..., Any]) -> Callable[..., Any]:

@@ -13,6 +13,7 @@ from rich.table import Table
 from cua_bench.cli.options import (
     apps_option,
     catalog_option,
+    catalog_root,
     load_catalog_from,
     os_option,
     seed_option,
@@ -77,10 +78,9 @@ def list_cmd(
             table.add_row(t.task_id, t.instruction)
         console.print(table)
         return
-    from cua_bench.resources import default_catalog_dir
     from cua_bench.tasks import catalog_overview
 
-    root = catalog or default_catalog_dir()
+    root = catalog_root(catalog)
     overview = catalog_overview(root)  # counted, not validated: `tasks validate` does that
     supported: dict[str, bool] | None = None
     if env_name is not None:

@@ -206,7 +206,7 @@ class OCRJudge(BaseJudge):
             # Score 0: keep every line, so min_score is ours and one cache serves all.
             self._ocr = RapidOCR(text_score=0.0)
         try:
-            # the engine reads PNG, JPEG and WebP (OpenCV), not a tga log's frames
+            # the engine reads PNG, JPEG and WebP (OpenCV), not a qoi or tga log's frames
             result, _ = self._ocr(viewable(frame))
         except Exception as err:  # the engine raises its own LoadImageError
             raise UnreadableFrame(f"frame is not a readable image ({type(err).__name__})") from None

@@ -68,7 +68,7 @@ class JudgeRequestError(ChatRequestError):
 
 def image_data_url(frame: bytes) -> str:
     """``data:image/...;base64,...`` of a frame: PNG, WebP and JPEG as they are, any
-    other format (a ``tga`` log's frames) converted to PNG, which every server takes."""
+    other format (a ``qoi`` or ``tga`` log's frames) converted to PNG, which every server takes."""
     data = viewable(frame)
     mime = f"image/{image_format(data)}"
     return f"data:{mime};base64,{base64.b64encode(data).decode('ascii')}"

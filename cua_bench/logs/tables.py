@@ -17,9 +17,9 @@ Shard names start with the writer's creation time, so sorting names orders shard
 when they were started.
 
 Batches are zstd-compressed (:data:`IPC_OPTIONS`; Arrow decompresses them on read, so
-any reader of Arrow streams reads them): it packs the run-length-encoded ``tga``
-screenshots of an episode's batch to a quarter of the size of PNGs, and costs a
-fraction of a millisecond on already compressed ones.
+any reader of Arrow streams reads them): it packs the byte-aligned ``qoi`` and ``tga``
+screenshots of an episode's batch to a fifth or a quarter of the size of PNGs, and
+costs a fraction of a millisecond on already compressed ones.
 """
 
 from __future__ import annotations

@@ -55,7 +55,7 @@ class RunManifest:
     extra: dict[str, Any] = field(default_factory=dict)
     """Anything else a producer (the trainer) fixes for the run."""
     screenshot_format: str | None = None
-    """How the run's frames are encoded (``tga``, ``webp``, ``png``); None: PNG, in a run
+    """How the run's frames are encoded (``qoi``, ``tga``, ``webp``, ``png``); None: PNG, in a run
     written before the choice existed (left out of the canonical JSON, so such a run
     keeps its id)."""
 
